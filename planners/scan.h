@@ -1,0 +1,29 @@
+// One LiDAR revolution as the planner sees it: plain data, no sensor model.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace depbench::planners {
+
+/// Range value of a beam that saw nothing (out of range or a dropout). The RPLIDAR-A1
+/// reports 0 for such beams, and Eq. (14)'s "1 < d_i" filters them (NOTES.md).
+inline constexpr double kNoReturn = 0.0;
+
+struct Scan {
+  /// Range per beam in metres, or kNoReturn. Beam 0 points straight ahead of the LiDAR.
+  std::vector<double> ranges;
+  /// Beam angle in radians in the LiDAR frame, counter-clockwise, wrapped to (-pi, pi].
+  /// Beam i is at i * 2 pi / N: there is no duplicated beam at +/- pi.
+  std::vector<double> angles;
+  /// Sensor limits in metres. Usually 0.15 and 12.0 (RPLIDAR-A1).
+  double range_min = 0.15;
+  double range_max = 12.0;
+  /// Simulated time in seconds at which the last beam of this scan was taken.
+  double stamp_s = 0.0;
+
+  std::size_t size() const { return ranges.size(); }
+  bool HasReturn(std::size_t i) const { return ranges[i] != kNoReturn; }
+};
+
+}  // namespace depbench::planners

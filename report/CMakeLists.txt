@@ -1,0 +1,18 @@
+# Report: metrics, run.json, pictures (OSMesa + FreeType + libpng), HTML.
+file(GLOB _metrics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/metrics*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/shortest_path*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run_json*.cpp)
+file(GLOB _plot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/html*.cpp)
+add_library(depbench_report_core STATIC ${_metrics_sources} ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cpp)
+target_include_directories(depbench_report_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(depbench_report_core PUBLIC depbench_sim nlohmann_json::nlohmann_json)
+
+if(_plot_sources)
+  add_library(depbench_plot STATIC ${_plot_sources})
+  target_include_directories(depbench_plot PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(depbench_plot PUBLIC depbench_report_core PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+  target_compile_definitions(depbench_plot PRIVATE DEPBENCH_FONT="${DEPBENCH_FONT}")
+endif()
+
+add_library(depbench_report INTERFACE)
+target_link_libraries(depbench_report INTERFACE depbench_report_core $<$<TARGET_EXISTS:depbench_plot>:depbench_plot>)

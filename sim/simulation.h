@@ -1,0 +1,95 @@
+// The simulated robot in its world: Box2D physics, wheel motors, encoders and odometry,
+// the LiDAR. Owns time. One Simulation is one run; construct a new one to rerun.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "planners/pd_controller.h"
+#include "planners/scan.h"
+#include "sim/scenario.h"
+
+namespace depbench::sim {
+
+/// State of the two drive wheels, rad/s.
+struct WheelState {
+  double left_setpoint = 0.0;
+  double right_setpoint = 0.0;
+  double left_speed = 0.0;   // motor (wheel) angular speed after the acceleration limit
+  double right_speed = 0.0;
+};
+
+/// Robot-obstacle contact statistics since the start.
+struct ContactStats {
+  int count = 0;              // number of separate contacts (touch begins)
+  double first_time = -1.0;   // s, -1 when none
+  double total_time = 0.0;    // s in contact
+  Vec2 first_point = Vec2::Zero();  // world frame, where the first contact happened
+};
+
+class Simulation {
+ public:
+  /// Builds the world for `scenario` (kept by reference: it must outlive this object) with
+  /// every noise generator seeded from `seed`.
+  Simulation(const Scenario& scenario, std::uint64_t seed);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Wheel speed set-points in rad/s; the motors approach them under the speed and
+  /// acceleration limits.
+  void SetWheelSetpoints(const planners::WheelSpeeds& setpoints);
+
+  /// Advances one physics step (scenario.physics.dt): motors, drive forces, Box2D step,
+  /// contacts, encoders, odometry (at its rate) and LiDAR beams due in this step.
+  void Step();
+
+  /// Simulated time in seconds (steps * dt).
+  double time() const;
+  std::int64_t steps() const;
+
+  /// Ground-truth pose of the robot frame (axle centre), world frame.
+  Pose2 true_pose() const;
+  /// True body velocity: forward speed along the robot's x axis (m/s) and yaw rate (rad/s).
+  double true_forward_speed() const;
+  double true_yaw_rate() const;
+
+  /// Dead-reckoned pose from the encoders, Eq. (12); starts at the scenario's start pose.
+  /// The odometry frame therefore coincides with the world frame at t = 0.
+  Pose2 odometry_pose() const;
+  /// Yaw rate from the last odometry update, rad/s (for the orientation controller).
+  double odometry_yaw_rate() const;
+
+  /// Cumulative encoder ticks per wheel.
+  std::int64_t left_ticks() const;
+  std::int64_t right_ticks() const;
+
+  WheelState wheels() const;
+
+  /// True once a new complete revolution is ready since the last TakeScan().
+  bool scan_ready() const;
+  /// The latest complete scan; clears scan_ready().
+  const planners::Scan& TakeScan();
+
+  /// Whether the body touches an obstacle now, and the totals.
+  bool in_contact() const;
+  const ContactStats& contacts() const;
+
+  /// Exact distance in metres from the body polygon to the nearest obstacle now (0 when
+  /// touching), looked up through Box2D's broad phase within `search_radius` metres;
+  /// returns `search_radius` when nothing is that close.
+  double Clearance(double search_radius) const;
+
+  /// True when the whole state (pose, velocities, wheels, odometry) is finite.
+  bool StateFinite() const;
+
+  /// A hash of the true and odometry state, bit-exact: same scenario + seed + binary give
+  /// the same value.
+  std::uint64_t StateHash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace depbench::sim

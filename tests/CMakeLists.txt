@@ -1,0 +1,19 @@
+# One GoogleTest program per folder: tests/<group>/*_test.cpp -> bin/test_<group>.
+include(GoogleTest)
+file(GLOB _groups LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(group IN LISTS _groups)
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${group} AND NOT group STREQUAL "data" AND NOT group STREQUAL "fuzz")
+    file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*_test.cpp)
+    if(_sources)
+      add_executable(test_${group} ${_sources})
+      target_link_libraries(test_${group} PRIVATE depbench_report depbench_sim depbench_planners
+                            GTest::gtest GTest::gtest_main)
+      target_compile_definitions(test_${group} PRIVATE
+        DEPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        DEPBENCH_CLI="$<TARGET_FILE:depbench>")
+      add_dependencies(test_${group} depbench)
+      gtest_discover_tests(test_${group} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                           DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${group})
+    endif()
+  endif()
+endforeach()
