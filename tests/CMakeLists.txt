@@ -11,7 +11,9 @@ foreach(group IN LISTS _groups)
       target_compile_definitions(test_${group} PRIVATE
         DEPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         DEPBENCH_CLI="$<TARGET_FILE:depbench>")
-      add_dependencies(test_${group} depbench)
+      if(group STREQUAL "apps")
+        add_dependencies(test_${group} depbench)  # CLI tests run the built binary
+      endif()
       gtest_discover_tests(test_${group} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
                            DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${group})
     endif()
