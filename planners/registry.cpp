@@ -1,5 +1,6 @@
 #include "planners/registry.h"
 
+#include "planners/dep/dep.h"
 #include "planners/direct_planner.h"
 
 namespace depbench::planners {
@@ -8,6 +9,7 @@ const std::vector<PlannerInfo>& AllPlanners() {
   // One line per planner; keep the order stable (it is the order of `list-planners`).
   static const std::vector<PlannerInfo> kPlanners = {
       {"direct", "Always the goal, no avoidance: proves the closed loop.", &CreateDirectPlanner},
+      {"dep", "The paper's Dynamic Evasion Points planner (Sec. 3).", &CreateDepPlanner},
   };
   return kPlanners;
 }

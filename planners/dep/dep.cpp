@@ -1,0 +1,244 @@
+#include "planners/dep/dep.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "planners/dep/dep_steps.h"
+
+namespace depbench::planners {
+namespace {
+
+bool Fail(std::string* error, const char* field, const char* allowed, double got) {
+  if (error) {
+    char value[32];
+    std::snprintf(value, sizeof(value), "%.17g", got);
+    *error = std::string(field) + " must be " + allowed + " (got " + value + ")";
+  }
+  return false;
+}
+
+}  // namespace
+
+bool DepConfig::Validate(std::string* error) const {
+  if (!std::isfinite(d_max) || d_max <= 0.0)
+    return Fail(error, "d_max", "a finite distance > 0 m", d_max);
+  if (!std::isfinite(eps) || eps < 0.0) return Fail(error, "eps", "a finite distance >= 0 m", eps);
+  if (!std::isfinite(w_dist) || w_dist < 0.0)
+    return Fail(error, "w_dist", "a finite weight >= 0", w_dist);
+  if (!std::isfinite(w_angle) || w_angle < 0.0)
+    return Fail(error, "w_angle", "a finite weight >= 0", w_angle);
+  if (w_dist == 0.0 && w_angle == 0.0)
+    return Fail(error, "w_angle", "> 0 when w_dist is 0 (both 0 leaves no cost)", w_angle);
+  // Past pi/2 a "gap" of a quarter circle would count as part of one obstacle.
+  if (!std::isfinite(delta_max) || delta_max < 0.0 || delta_max > std::numbers::pi / 2.0)
+    return Fail(error, "delta_max", "an angle in [0, pi/2] rad", delta_max);
+  if (!std::isfinite(rotate_in_place_angle) || rotate_in_place_angle <= 0.0 ||
+      rotate_in_place_angle > std::numbers::pi)
+    return Fail(error, "rotate_in_place_angle", "an angle in (0, pi] rad", rotate_in_place_angle);
+  if (!std::isfinite(goal_reached_radius) || goal_reached_radius < 0.0)
+    return Fail(error, "goal_reached_radius", "a finite distance >= 0 m", goal_reached_radius);
+  if (!std::isfinite(fallback_align_angle) || fallback_align_angle <= 0.0 ||
+      fallback_align_angle > std::numbers::pi)
+    return Fail(error, "fallback_align_angle", "an angle in (0, pi] rad", fallback_align_angle);
+  return true;
+}
+
+std::vector<ParamBinding> DepParamBindings(DepConfig* c) {
+  return {
+      {"d_max", &c->d_max, "detection radius d_max of Eq. (14), m; paper 2.0"},
+      {"eps", &c->eps, "safety distance eps of Eqs. (17), (19), m; paper 0.35"},
+      {"w_dist", &c->w_dist, "weight of J_dist_norm, Eq. (25); paper 1"},
+      {"w_angle", &c->w_angle, "weight of J_angle_norm, Eq. (25); paper 0.5"},
+      {"delta_max", &c->delta_max, "clustering gap Delta_max of Eq. (15), rad; 0.0524 (3 deg)"},
+      {"rotate_in_place_angle", &c->rotate_in_place_angle,
+       "turn on the spot for targets further off the heading, rad; pi/2 (pi: never)"},
+      {"goal_reached_radius", &c->goal_reached_radius,
+       "within this distance of the goal, target the goal regardless, m; 0.15"},
+      {"fallback_align_angle", &c->fallback_align_angle,
+       "no candidate: turn on the spot until the opening is this close to the heading, rad; 0.2"},
+  };
+}
+
+double DepCMin(const DepConfig& config, const RobotGeometry& robot) {
+  return robot.width + 2.0 * config.eps;  // Eq. (17); L is the body width (NOTES.md)
+}
+
+double DepLateralOffset(const DepConfig& config, const RobotGeometry& robot) {
+  return robot.half_width() + config.eps;  // d_IntPoint, Sec. 3.4
+}
+
+namespace {
+
+using dep::Obstacle;
+using dep::Segment;
+
+class DepPlanner final : public Planner {
+ public:
+  DepPlanner() { Reserve(); }
+
+  bool Configure(const ParamMap& params, std::string* error) override {
+    DepConfig next;  // on top of the defaults (planner.h)
+    const std::vector<ParamBinding> bindings = DepParamBindings(&next);
+    if (!ApplyParams(bindings, params, error)) return false;
+    if (!next.Validate(error)) return false;
+    config_ = next;
+    Reset();
+    return true;
+  }
+
+  ParamMap Parameters() const override {
+    DepConfig copy = config_;
+    return ReadParams(DepParamBindings(&copy));
+  }
+
+  void Reset() override {
+    has_last_target_ = false;
+    last_target_ = Vec2::Zero();
+    last_turn_threshold_ = 0.0;
+    diagnostics_.Clear();
+    Reserve();
+  }
+
+  PlannerOutput Plan(const PlannerInput& in) override;
+
+  const PlanDiagnostics& diagnostics() const override { return diagnostics_; }
+
+ private:
+  void Reserve() {
+    // Enough for a 1080-beam scan and 64 obstacles; a larger scan grows them once.
+    collision_.reserve(1080);
+    obstacles_.reserve(64);
+    segments_.reserve(64);
+    diagnostics_.evasion_left.reserve(64);
+    diagnostics_.evasion_right.reserve(64);
+    diagnostics_.candidates.reserve(129);
+  }
+
+  // Sets target, bearing, motion and remembers the target for "keep-last".
+  PlannerOutput Emit(const PlannerInput& in, const Vec2& target, bool is_goal, const char* mode,
+                     double turn_threshold);
+
+  DepConfig config_;
+  dep::BeamTable table_;
+  std::vector<int> collision_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<Segment> segments_;
+  bool has_last_target_ = false;
+  Vec2 last_target_ = Vec2::Zero();
+  double last_turn_threshold_ = 0.0;  // so a kept opening is still entered aligned
+  PlanDiagnostics diagnostics_;
+};
+
+PlannerOutput DepPlanner::Emit(const PlannerInput& in, const Vec2& target, bool is_goal,
+                               const char* mode, double turn_threshold) {
+  PlannerOutput out;
+  out.target = target;
+  out.target_is_goal = is_goal;
+  const Vec2 d = target - in.pose.position();
+  const double bearing = d.norm() > 1e-9 ? WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)
+                                         : 0.0;
+  // A target behind: forward speed would only carry the robot away from it (docs/dep.md).
+  out.motion = std::abs(bearing) > turn_threshold ? Motion::kRotateInPlace : Motion::kTrack;
+  diagnostics_.chosen_direction = bearing;
+  diagnostics_.mode = mode;
+  has_last_target_ = true;
+  last_target_ = target;
+  last_turn_threshold_ = turn_threshold;
+  return out;
+}
+
+PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
+  diagnostics_.Clear();
+  const RobotGeometry& robot = in.robot;
+  const Vec2 goal = in.goal.position();
+  if (!IsFinite(in.pose) || !IsFinite(goal) || !IsFinite(robot.lidar_mount) ||
+      !std::isfinite(robot.width) || robot.width <= 0.0) {
+    // Nothing sane can be planned from a broken pose or geometry: stop, and say so.
+    PlannerOutput out;
+    out.target = IsFinite(in.pose) ? in.pose.position() : Vec2::Zero();
+    out.motion = Motion::kStop;
+    diagnostics_.mode = "invalid-input";
+    return out;
+  }
+  const double rotate = config_.rotate_in_place_angle;
+
+  // The goal when reached: keep it so the controller can turn to the goal heading.
+  if ((goal - in.pose.position()).norm() <= config_.goal_reached_radius) {
+    diagnostics_.goal_visible = true;
+    diagnostics_.candidates.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));
+    PlannerOutput out = Emit(in, goal, true, "goal-reached", rotate);
+    out.motion = Motion::kTrack;
+    return out;
+  }
+
+  const Scan& scan = in.scan;
+  const int n = static_cast<int>(scan.size());
+  table_.Build(n);
+  const Pose2 lidar = dep::LidarPose(in.pose, robot);
+  const double c_min = DepCMin(config_, robot);
+  const double d_int = DepLateralOffset(config_, robot);
+
+  // Step 1, Eq. (14). No obstacle within d_max: straight to the goal (Sec. 3.1).
+  const double min_range = dep::DetectCollisions(scan, config_.d_max, &collision_);
+  if (collision_.empty()) {
+    obstacles_.clear();
+    segments_.clear();
+    diagnostics_.goal_visible = true;
+    diagnostics_.candidates.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));
+    return Emit(in, goal, true, "goal", rotate);
+  }
+
+  // Steps 2-3, Eqs. (15)-(18).
+  dep::ClusterObstacles(collision_, n, dep::DeltaMaxBeams(config_.delta_max, n), &obstacles_);
+  dep::ValidateSegments(obstacles_, scan.ranges, c_min, &segments_);
+
+  // Step 5 before 4 only so the goal is the first candidate and wins ties.
+  const dep::Visibility vis = dep::CheckGoalVisible(collision_, scan.ranges, table_, min_range,
+                                                    lidar, goal, d_int);
+  diagnostics_.goal_visible = vis.visible();
+  if (vis.visible()) {
+    diagnostics_.candidates.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));
+  }
+
+  // Step 4, Eqs. (19)-(23): both points of every valid segment are candidates (Eq. (24)).
+  for (const Segment& s : segments_) {
+    if (!s.valid) continue;
+    const dep::EvasionPair p = dep::EvasionPoints(s, scan.ranges, lidar, d_int);
+    diagnostics_.evasion_left.push_back(p.left);
+    diagnostics_.evasion_right.push_back(p.right);
+    diagnostics_.candidates.push_back(dep::ScoreCandidate(p.left, in.pose, goal, config_, false));
+    diagnostics_.candidates.push_back(
+        dep::ScoreCandidate(p.right, in.pose, goal, config_, false));
+  }
+
+  // Step 6, Eq. (28).
+  const int best = dep::SelectMinCost(diagnostics_.candidates);
+  if (best >= 0) {
+    const Candidate& c = diagnostics_.candidates[static_cast<std::size_t>(best)];
+    return Emit(in, c.point, c.is_goal, c.is_goal ? "goal" : "evasion", rotate);
+  }
+
+  // No candidate. Keep the last target while the way to it is still clear and it is not
+  // reached; this rides out cycles where a passable gap's edges flicker below C_min.
+  if (has_last_target_ && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius &&
+      dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int)) {
+    const Vec2 keep = last_target_;
+    return Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_);
+  }
+  // Else face the widest opening (the way out of a U lies there) and drive into it once
+  // aligned; enclosed, only turn toward the longest return.
+  const dep::Opening opening = dep::FindOpening(segments_, scan.ranges);
+  const double a = lidar.theta + opening.angle;
+  const Vec2 target = lidar.position() + config_.d_max * Vec2(std::cos(a), std::sin(a));
+  PlannerOutput out = Emit(in, target, false, opening.is_gap ? "turn-widest" : "enclosed",
+                           config_.fallback_align_angle);
+  if (!opening.is_gap) out.motion = Motion::kRotateInPlace;
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Planner> CreateDepPlanner() { return std::make_unique<DepPlanner>(); }
+
+}  // namespace depbench::planners

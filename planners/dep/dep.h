@@ -1,0 +1,61 @@
+// DEP, the paper's Dynamic Evasion Point planner (Sec. 3): six steps from one LiDAR scan to
+// one target point for the PD controller. The steps themselves are in dep_steps.h; docs/dep.md
+// explains every equation, reading and default.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planners/planner.h"
+
+namespace depbench::planners {
+
+struct DepConfig {
+  /// Detection radius d_max of Eq. (14), metres, measured from the LiDAR. Paper: 2.0.
+  double d_max = 2.0;
+  /// Safety distance eps of Eqs. (17) and (19), metres. Paper: 0.35.
+  double eps = 0.35;
+  /// Weight of the route-length term J_dist_norm, Eq. (25). Paper: 1.
+  double w_dist = 1.0;
+  /// Weight of the turning term J_angle_norm, Eq. (25). Paper: 0.5.
+  double w_angle = 0.5;
+  /// Clustering threshold Delta_max of Eq. (15), radians (converted to beams with the
+  /// scan's spacing, at least 1 beam). Not in the paper; 3 deg = 0.0524 rad bridges up to two
+  /// missing beams of a 360-beam scan (dropouts), and the widest gap it can bridge at d_max,
+  /// 2 * 2.0 * sin(1.5 deg) = 0.10 m, is far below C_min = 1.5 m, so it never hides a gap the
+  /// robot could pass: Eq. (16)-(17) decide passability, not the clustering.
+  double delta_max = 0.05235987755982988;
+  /// A target more than this far off the robot's heading (radians, seen from the axle) is
+  /// approached by turning on the spot first (Motion::kRotateInPlace). Not in the paper;
+  /// pi/2: beyond it any forward speed takes the robot away from the target (e.g. the way out
+  /// of a U lies behind). pi switches turning on the spot off (the paper's pure PD).
+  double rotate_in_place_angle = 1.5707963267948966;
+  /// Distance from the axle centre to the goal, metres, within which DEP hands the goal to the
+  /// controller whatever the scan shows, so a robot at the goal is not sent away to an evasion
+  /// point while it turns to the goal heading. Not in the paper; 0.15, the controller's
+  /// default goal_tolerance.
+  double goal_reached_radius = 0.15;
+  /// Fallback only (no candidate): the robot turns on the spot until the chosen opening lies
+  /// within this angle of its heading (radians), then drives toward it. Not in the paper;
+  /// 0.2 rad (11 deg) points the 0.8 m body into the opening before it moves.
+  double fallback_align_angle = 0.2;
+
+  /// False with a message naming the field and what is allowed when a value is out of range.
+  bool Validate(std::string* error) const;
+};
+
+/// Name -> field of `config`, for ApplyParams/ReadParams (scenario files and `--set`). The
+/// pointers alias `config`, which must outlive the returned bindings.
+std::vector<ParamBinding> DepParamBindings(DepConfig* config);
+
+/// Minimum passable segment length C_min = L + 2 eps of Eq. (17), metres.
+double DepCMin(const DepConfig& config, const RobotGeometry& robot);
+/// Lateral offset of the evasion points d_IntPoint = L/2 + eps, Sec. 3.4, metres; also the
+/// half-width of the visibility corridor (NOTES.md).
+double DepLateralOffset(const DepConfig& config, const RobotGeometry& robot);
+
+/// Registry factory: a DEP planner with the paper's defaults.
+std::unique_ptr<Planner> CreateDepPlanner();
+
+}  // namespace depbench::planners

@@ -1,0 +1,224 @@
+#include "planners/dep/dep_steps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace depbench::planners::dep {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// CCW beam count from `from` to `to`, in [0, N).
+int CcwBeams(int from, int to, int beam_count) {
+  return ((to - from) % beam_count + beam_count) % beam_count;
+}
+
+}  // namespace
+
+double BeamAngle(int index, int beam_count) {
+  if (beam_count <= 0) return 0.0;
+  return WrapAngle(kTwoPi * static_cast<double>(index) / static_cast<double>(beam_count));
+}
+
+void BeamTable::Build(int count) {
+  if (count == beam_count && static_cast<int>(cos.size()) == count) return;
+  beam_count = std::max(count, 0);
+  cos.resize(static_cast<std::size_t>(beam_count));
+  sin.resize(static_cast<std::size_t>(beam_count));
+  for (int i = 0; i < beam_count; ++i) {
+    const double a = BeamAngle(i, beam_count);
+    cos[static_cast<std::size_t>(i)] = std::cos(a);
+    sin[static_cast<std::size_t>(i)] = std::sin(a);
+  }
+}
+
+bool IsCollisionBeam(const Scan& scan, int index, double d_max) {
+  const double d = scan.ranges[static_cast<std::size_t>(index)];
+  // Written so NaN fails both comparisons; kNoReturn (0) fails the first.
+  return d != kNoReturn && d > scan.range_min && d <= d_max;
+}
+
+double DetectCollisions(const Scan& scan, double d_max, std::vector<int>* collision) {
+  collision->clear();
+  double min_range = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(scan.size());
+  for (int i = 0; i < n; ++i) {
+    if (IsCollisionBeam(scan, i, d_max)) {
+      collision->push_back(i);
+      min_range = std::min(min_range, scan.ranges[static_cast<std::size_t>(i)]);
+    }
+  }
+  return min_range;
+}
+
+int DeltaMaxBeams(double delta_max_rad, int beam_count) {
+  if (beam_count <= 0 || !(delta_max_rad > 0.0)) return 1;
+  const double spacing = kTwoPi / static_cast<double>(beam_count);
+  // The 1e-9 keeps 3 deg / 1 deg from flooring to 2 through rounding.
+  const double beams = std::floor(delta_max_rad / spacing + 1e-9);
+  return std::max(1, static_cast<int>(std::min(beams, static_cast<double>(beam_count))));
+}
+
+void ClusterObstacles(std::span<const int> collision, int beam_count, int delta_max_beams,
+                      std::vector<Obstacle>* obstacles) {
+  obstacles->clear();
+  if (collision.empty() || beam_count <= 0) return;
+  Obstacle current{collision[0], collision[0]};
+  for (std::size_t m = 1; m < collision.size(); ++m) {
+    if (collision[m] - collision[m - 1] > delta_max_beams) {  // Eq. (15)
+      obstacles->push_back(current);
+      current.right = collision[m];
+    }
+    current.left = collision[m];
+  }
+  obstacles->push_back(current);
+  // Across beam 0: the gap from the last run's left edge round to the first run's right edge.
+  const int wrap_gap = obstacles->front().right + beam_count - obstacles->back().left;
+  if (wrap_gap > delta_max_beams) return;
+  if (obstacles->size() == 1) {
+    obstacles->front() = Obstacle{0, beam_count - 1};  // closes on itself: enclosed
+    return;
+  }
+  obstacles->back().left = obstacles->front().left;
+  obstacles->erase(obstacles->begin());
+}
+
+bool IsEnclosed(std::span<const Obstacle> obstacles, int beam_count) {
+  return obstacles.size() == 1 && obstacles[0].right == 0 &&
+         obstacles[0].left == beam_count - 1;
+}
+
+void ValidateSegments(std::span<const Obstacle> obstacles, std::span<const double> ranges,
+                      double c_min, std::vector<Segment>* segments) {
+  segments->clear();
+  const int n_beams = static_cast<int>(ranges.size());
+  if (obstacles.empty() || n_beams <= 0 || IsEnclosed(obstacles, n_beams)) return;
+  const std::size_t n = obstacles.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    Segment s;
+    s.obstacle = static_cast<int>(j);
+    s.left_edge = obstacles[j].left;
+    s.right_edge = obstacles[(j + 1) % n].right;  // O_n -> O_1 when j = n - 1
+    int gap = CcwBeams(s.left_edge, s.right_edge, n_beams);
+    if (gap == 0) gap = n_beams;  // one one-beam obstacle: the whole circle is free
+    s.gamma = kTwoPi * static_cast<double>(gap) / static_cast<double>(n_beams);
+    const double dl = ranges[static_cast<std::size_t>(s.left_edge)];
+    const double dr = ranges[static_cast<std::size_t>(s.right_edge)];
+    // Eq. (16); the max() keeps rounding from taking the root of a tiny negative number.
+    s.length = std::sqrt(std::max(0.0, dl * dl + dr * dr - 2.0 * dl * dr * std::cos(s.gamma)));
+    s.valid = s.gamma >= std::numbers::pi || s.length >= c_min;  // Eq. (17)-(18), docs/dep.md
+    segments->push_back(s);
+  }
+}
+
+Pose2 LidarPose(const Pose2& robot_pose, const RobotGeometry& robot) {
+  return Compose(robot_pose, robot.lidar_mount);
+}
+
+Vec2 EvasionPoint(const Pose2& lidar_pose, double beam_angle, double range, double d_int,
+                  double side) {
+  const double h = std::sqrt(range * range + d_int * d_int);  // Eq. (19)
+  const double beta = std::atan2(d_int, range);                // Eq. (20)
+  // Eqs. (21)-(22): theta_c + alpha is the beam's angle in the odometry frame; the mount's
+  // yaw is part of lidar_pose.theta, its x/y offset of lidar_pose's position.
+  const double phi = lidar_pose.theta + beam_angle + side * beta;
+  return Vec2(lidar_pose.x + h * std::cos(phi), lidar_pose.y + h * std::sin(phi));
+}
+
+EvasionPair EvasionPoints(const Segment& segment, std::span<const double> ranges,
+                          const Pose2& lidar_pose, double d_int) {
+  const int n = static_cast<int>(ranges.size());
+  EvasionPair pair;
+  pair.left = EvasionPoint(lidar_pose, BeamAngle(segment.left_edge, n),
+                           ranges[static_cast<std::size_t>(segment.left_edge)], d_int, +1.0);
+  pair.right = EvasionPoint(lidar_pose, BeamAngle(segment.right_edge, n),
+                            ranges[static_cast<std::size_t>(segment.right_edge)], d_int, -1.0);
+  return pair;
+}
+
+bool CorridorFree(std::span<const int> collision, std::span<const double> ranges,
+                  const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
+                  double half_width) {
+  const Vec2 g = ToLocal(lidar_pose, point);  // the corridor's axis in the LiDAR frame
+  const double length = g.norm();
+  if (!(length > 1e-9)) return true;
+  const double ux = g.x() / length;
+  const double uy = g.y() / length;
+  for (const int i : collision) {
+    if (i < 0 || i >= table.beam_count) continue;  // table from another scan: cannot happen in Plan
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double qx = ranges[k] * table.cos[k];
+    const double qy = ranges[k] * table.sin[k];
+    const double along = qx * ux + qy * uy;
+    if (along < 0.0 || along > length) continue;
+    if (std::abs(ux * qy - uy * qx) < half_width) return false;
+  }
+  return true;
+}
+
+Visibility CheckGoalVisible(std::span<const int> collision, std::span<const double> ranges,
+                            const BeamTable& table, double min_collision_range,
+                            const Pose2& lidar_pose, const Vec2& goal, double half_width) {
+  Visibility v;
+  v.closer = (goal - lidar_pose.position()).norm() < min_collision_range;
+  v.corridor_free = CorridorFree(collision, ranges, table, lidar_pose, goal, half_width);
+  return v;
+}
+
+Candidate ScoreCandidate(const Vec2& point, const Pose2& robot_pose, const Vec2& goal,
+                         const DepConfig& config, bool is_goal) {
+  Candidate c;
+  c.point = point;
+  c.is_goal = is_goal;
+  const Vec2 to_point = point - robot_pose.position();
+  const double d_cp = to_point.norm();
+  c.j_dist = (d_cp + (goal - point).norm()) / (2.0 * config.d_max);  // Eq. (26)
+  if (d_cp > 1e-9) {
+    // Eq. (27) with the wrapped difference (NOTES.md), so it stays in [0, 1].
+    c.j_angle = std::abs(WrapAngle(std::atan2(to_point.y(), to_point.x()) - robot_pose.theta)) /
+                std::numbers::pi;
+  }
+  c.cost = config.w_dist * c.j_dist + config.w_angle * c.j_angle;  // Eq. (25)
+  return c;
+}
+
+int SelectMinCost(std::span<const Candidate> candidates) {
+  int best = -1;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (best < 0 || candidates[k].cost < candidates[static_cast<std::size_t>(best)].cost) {
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+Opening FindOpening(std::span<const Segment> segments, std::span<const double> ranges) {
+  const int n = static_cast<int>(ranges.size());
+  Opening best;
+  double best_gamma = -1.0;
+  for (const Segment& s : segments) {
+    const double mid = WrapAngle(BeamAngle(s.left_edge, n) + 0.5 * s.gamma);
+    // Widest first; within a beam's width the smaller turn wins.
+    const double tol = n > 0 ? 0.5 * kTwoPi / n : 0.0;
+    if (s.gamma > best_gamma + tol ||
+        (std::abs(s.gamma - best_gamma) <= tol && std::abs(mid) < std::abs(best.angle))) {
+      best_gamma = std::max(best_gamma, s.gamma);
+      best.angle = mid;
+      best.is_gap = true;
+    }
+  }
+  if (best.is_gap) return best;
+  double longest = -1.0;
+  for (int i = 0; i < n; ++i) {
+    const double d = ranges[static_cast<std::size_t>(i)];
+    if (std::isfinite(d) && d > longest) {  // the earliest beam on ties
+      longest = d;
+      best.angle = BeamAngle(i, n);
+    }
+  }
+  return best;
+}
+
+}  // namespace depbench::planners::dep

@@ -1,0 +1,151 @@
+// The six steps of DEP (Sec. 3) as free functions over plain data, so each can be tested on
+// its own. The planner in dep.cpp calls exactly these. Beam i of an N-beam scan points at
+// i * 2 pi / N in the LiDAR frame, counter-clockwise (Scan's contract), so indices grow CCW
+// and every angle here is derived from an index; scan.angles is not read.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "planners/dep/dep.h"
+#include "planners/geometry.h"
+#include "planners/planner.h"
+#include "planners/robot_geometry.h"
+#include "planners/scan.h"
+
+namespace depbench::planners::dep {
+
+/// Beam i's angle in the LiDAR frame, radians, wrapped to (-pi, pi].
+double BeamAngle(int index, int beam_count);
+
+/// Unit vector of every beam, cached per beam count so planning needs no trigonometry per
+/// beam. Build() allocates only when the count changes.
+struct BeamTable {
+  int beam_count = 0;
+  std::vector<double> cos;
+  std::vector<double> sin;
+  void Build(int count);
+};
+
+// ---- Step 1, Eq. (14) ------------------------------------------------------------------
+
+/// Eq. (14): beam i collides when it has a return and range_min < d_i <= d_max (the paper's
+/// "1 < d_i" drops the sensor's 0 = no return, NOTES.md). NaN and inf never collide.
+bool IsCollisionBeam(const Scan& scan, int index, double d_max);
+
+/// Fills `collision` with the colliding beam indices in ascending order and returns the
+/// smallest colliding range in metres (+inf when there is none).
+double DetectCollisions(const Scan& scan, double d_max, std::vector<int>* collision);
+
+// ---- Step 2, Eq. (15) ------------------------------------------------------------------
+
+/// One obstacle O_j as an inclusive run of beams, counter-clockwise from `right` to `left`.
+/// right = i_R (the clockwise edge, min(O_j) in the paper), left = i_L (the CCW edge,
+/// max(O_j)). An obstacle straddling beam 0 has right > left (e.g. right = 358, left = 2).
+struct Obstacle {
+  int right = 0;
+  int left = 0;
+};
+
+/// Delta_max in whole beams: floor(delta_max_rad / (2 pi / N)), at least 1 so that adjacent
+/// beams always belong together.
+int DeltaMaxBeams(double delta_max_rad, int beam_count);
+
+/// Eq. (15): splits the sorted `collision` indices where the index gap exceeds
+/// `delta_max_beams`, then merges the last run into the first when they are close across
+/// beam 0 (the merged obstacle is last in the list, since its right edge is the largest).
+/// Obstacles come out counter-clockwise by right edge. When the runs close a full circle
+/// (every gap, the one across beam 0 included, is <= delta_max_beams) the result is the
+/// single obstacle {0, N-1}: the robot is enclosed, see IsEnclosed.
+void ClusterObstacles(std::span<const int> collision, int beam_count, int delta_max_beams,
+                      std::vector<Obstacle>* obstacles);
+
+/// True when `obstacles` is the one obstacle that covers every beam (no gap at all).
+bool IsEnclosed(std::span<const Obstacle> obstacles, int beam_count);
+
+// ---- Step 3, Eqs. (16)-(18) ------------------------------------------------------------
+
+/// The free segment S_j from the left edge of O_j to the right edge of O_{j+1}.
+struct Segment {
+  int left_edge = 0;   // i_L of O_j, beam index
+  int right_edge = 0;  // i_R of O_{j+1}, beam index
+  int obstacle = 0;    // j, index into the obstacle list
+  double gamma = 0.0;  // CCW angle from left_edge to right_edge, radians, in (0, 2 pi]
+  double length = 0.0; // chord S_j of Eq. (16), metres
+  bool valid = false;  // Eq. (18)
+};
+
+/// Eqs. (16)-(18) for every consecutive pair O_j -> O_{j+1}, O_n -> O_1 included; all
+/// segments are returned, valid or not. Readings: one obstacle gives one segment, from its
+/// left edge round to its own right edge (gamma = the rest of the circle, 2 pi for a one-beam
+/// obstacle); a segment with gamma >= pi is valid whatever its chord, because the obstacles
+/// then lie in a half-plane and the free half is open (the chord of Eq. (16) only measures
+/// the opening of gaps under pi; a post seen over 3 deg would otherwise leave no way round
+/// it); an enclosed scan gives no segment.
+void ValidateSegments(std::span<const Obstacle> obstacles, std::span<const double> ranges,
+                      double c_min, std::vector<Segment>* segments);
+
+// ---- Step 4, Eqs. (19)-(23) ------------------------------------------------------------
+
+/// The LiDAR's pose in the odometry frame: robot pose (+) mount (x, y and yaw).
+Pose2 LidarPose(const Pose2& robot_pose, const RobotGeometry& robot);
+
+/// Eqs. (19)-(22) for one edge: the point at h = sqrt(d^2 + d_int^2) along the beam angle
+/// rotated by side * beta, beta = atan2(d_int, d); side = +1 for P_L (CCW, into the gap left
+/// of O_j), -1 for P_R. `beam_angle` is in the LiDAR frame; the result is in the odometry frame.
+Vec2 EvasionPoint(const Pose2& lidar_pose, double beam_angle, double range, double d_int,
+                  double side);
+
+struct EvasionPair {
+  Vec2 left = Vec2::Zero();   // P_L, beside i_L of the segment
+  Vec2 right = Vec2::Zero();  // P_R, beside i_R of the segment
+};
+
+/// Eq. (23) for one valid segment.
+EvasionPair EvasionPoints(const Segment& segment, std::span<const double> ranges,
+                          const Pose2& lidar_pose, double d_int);
+
+// ---- Step 5, Sec. 3.5 ------------------------------------------------------------------
+
+/// True when no collision point lies strictly inside the rectangle of half-width
+/// `half_width` from the LiDAR to `point` (NOTES.md's second condition). Points behind the
+/// LiDAR or beyond `point` do not count. A `point` at the LiDAR gives an empty corridor.
+bool CorridorFree(std::span<const int> collision, std::span<const double> ranges,
+                  const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
+                  double half_width);
+
+struct Visibility {
+  bool closer = false;         // (a) d(LiDAR, P_g) < min d_i over collision beams
+  bool corridor_free = false;  // (b) CorridorFree to the goal
+  bool visible() const { return closer || corridor_free; }
+};
+
+/// Sec. 3.5. P_c here is the LiDAR, because the d_i it is compared with are LiDAR ranges and
+/// the corridor starts at the sensor (docs/dep.md).
+Visibility CheckGoalVisible(std::span<const int> collision, std::span<const double> ranges,
+                            const BeamTable& table, double min_collision_range,
+                            const Pose2& lidar_pose, const Vec2& goal, double half_width);
+
+// ---- Step 6, Eqs. (24)-(28) ------------------------------------------------------------
+
+/// Eqs. (25)-(27) for one candidate. P_c is the axle centre (x_c, y_c, theta_c of Eq. (21)),
+/// which is what the PD controller steers (Eqs. (5), (9)). The angle difference is wrapped
+/// (NOTES.md); a point at the axle centre has J_angle = 0.
+Candidate ScoreCandidate(const Vec2& point, const Pose2& robot_pose, const Vec2& goal,
+                         const DepConfig& config, bool is_goal);
+
+/// Eq. (28): index of the smallest cost, the earliest on ties; -1 when empty.
+int SelectMinCost(std::span<const Candidate> candidates);
+
+// ---- Fallback (no candidate) -----------------------------------------------------------
+
+/// Where to look for a way out when there is no candidate: the middle of the widest segment
+/// (valid or not: every segment here is one), ties broken by the smaller turn from the
+/// LiDAR's heading; with no segment at all (enclosed), the beam with the longest return.
+struct Opening {
+  double angle = 0.0;     // LiDAR frame, radians
+  bool is_gap = false;    // false: enclosed, `angle` is the longest-range beam
+};
+Opening FindOpening(std::span<const Segment> segments, std::span<const double> ranges);
+
+}  // namespace depbench::planners::dep
