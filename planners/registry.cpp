@@ -2,6 +2,7 @@
 
 #include "planners/dep/dep.h"
 #include "planners/direct_planner.h"
+#include "planners/vph/vph.h"
 
 namespace depbench::planners {
 
@@ -10,6 +11,10 @@ const std::vector<PlannerInfo>& AllPlanners() {
   static const std::vector<PlannerInfo> kPlanners = {
       {"direct", "Always the goal, no avoidance: proves the closed loop.", &CreateDirectPlanner},
       {"dep", "The paper's Dynamic Evasion Points planner (Sec. 3).", &CreateDepPlanner},
+      {"vph", "Vector Polar Histogram (An & Wang 2004) with the valley clipping of Sec. 4.2.",
+       &CreateVphPlanner},
+      {"vph_noclip", "The same VPH without valley clipping (the original method).",
+       &CreateVphNoClipPlanner},
   };
   return kPlanners;
 }

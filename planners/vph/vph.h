@@ -1,0 +1,76 @@
+// `vph` and `vph_noclip`: the Vector Polar Histogram baseline (Dong An and H. Wang, WCICA 2004,
+// the paper's [60]) with the valley clipping of the paper's Sec. 4.2. No text of the original
+// is at hand: this follows the reconstruction of issue 4; docs/vph.md marks what is ours.
+//
+// One cycle: (1) enlarge every beam's obstacle by the robot radius R, over the neighbours it
+// hides, (2) threshold at the safety distance D_f, (3) find valleys (runs of free beams) at
+// least W_max wide, (4) clip each valley's edges, (5) pick the remaining direction of least
+// K1 |theta| + K2 |theta - theta_goal|, (6) cap the speed by sqrt(2 a D), (7) hand the PD
+// controller a target along that direction. The histogram is centred on the LiDAR, like the
+// original sensor-centred method; targets are in the odometry frame.
+#pragma once
+
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "planners/planner.h"
+
+namespace depbench::planners {
+
+struct VphConfig {
+  /// R = robot half-width * this, metres (dimensionless factor). 1.25 turns the 0.4 m
+  /// half-width into R = 0.5 m, the LiDAR's distance to the body's front corners
+  /// (0.30 m ahead, 0.40 m aside): a disc of radius R about the LiDAR holds the whole front
+  /// half of the body, the half that meets obstacles when driving forward.
+  double r_safety_factor = 1.25;
+  /// Safety distance D_f, metres: a direction is free when its enlarged obstacle distance is
+  /// at least D_f (step 2). 1.5 makes R + D_f = 2.0 m, DEP's detection radius d_max, so both
+  /// planners react to the same obstacles (those within 2 m of the LiDAR).
+  double d_f = 1.5;
+  /// Growth of D_f with speed, seconds: D_f = d_f + d_f_speed_gain * v, v the speed estimated
+  /// from odometry. 0 (off): the paper gives no such term, and at the controller's 0.225 m/s
+  /// a 1 s gain would only add 0.2 m.
+  double d_f_speed_gain = 0.0;
+  /// Minimum valley width W_max as an ANGLE, radians (a valley of n beams is n * 2pi/N wide).
+  /// An angle, not a width at a distance: the enlargement already subtracts the robot's size,
+  /// so a width would count it twice. 10 deg (0.1745): at the defaults a 1.5 m wide corridor
+  /// (DEP's C_min) gives a valley of about 15 deg, so every corridor DEP accepts is kept,
+  /// while slivers of a few beams between enlarged obstacles are not.
+  double w_max = 10.0 * std::numbers::pi / 180.0;
+  /// Valley clipping of Sec. 4.2 (1 = on, the paper's comparison; 0 = off, `vph_noclip`).
+  bool clip = true;
+  /// Clip per side, radians. 0 (default): the angle asin((R + D_f) / d_edge), d_edge the raw
+  /// range of the valley's edge beam, i.e. the angle a margin of R + D_f subtends where the
+  /// edge direction meets the obstacle. > 0: this fixed angle on each side instead.
+  double clip_angle = 0.0;
+  /// K1: weight of |theta - theta_current|, keeps the current heading, 1/rad. Paper: K2 a
+  /// little above K1 (Sec. 4.2); values not given. 1.0.
+  double k1 = 1.0;
+  /// K2: weight of |theta - theta_goal|, pulls toward the goal, 1/rad. 1.2 (a little above K1).
+  double k2 = 1.2;
+  /// Speed cap ceiling, m/s. 0.225 = the PD controller's V_com 1.5 rad/s times the 0.15 m
+  /// wheel radius: VPH never drives faster than DEP, so the comparison isolates the planners.
+  double v_max = 0.225;
+  /// Deceleration of the speed law v = min(v_max, sqrt(2 a D)), m/s^2. 0.05: braking starts
+  /// when the enlarged free distance falls below v_max^2 / (2 a) = 0.51 m, i.e. about 1 m from
+  /// the LiDAR to a wall ahead, which gives the paper's "slows at front walls" behaviour while
+  /// leaving open straights at full speed.
+  double a_brake = 0.05;
+  /// Target distance from the axle along the chosen direction, metres: min(D_sel, lookahead),
+  /// at least 0.1. 1.0: past the body's front (0.65 m) and inside D_f, so the target lies in
+  /// space the histogram says is free.
+  double lookahead = 1.0;
+
+  /// False with a message naming the field, its value and the allowed range.
+  bool Validate(std::string* error) const;
+};
+
+/// VPH with the paper's valley clipping (the comparison of Sec. 4.2).
+std::unique_ptr<Planner> CreateVphPlanner();
+/// The same VPH with clipping off (clip = 0), the original method.
+std::unique_ptr<Planner> CreateVphNoClipPlanner();
+/// VPH with an explicit configuration; `config` must pass Validate().
+std::unique_ptr<Planner> MakeVphPlanner(const VphConfig& config);
+
+}  // namespace depbench::planners
