@@ -1,0 +1,117 @@
+// Exact distances to a scenario's obstacles and the shortest collision-free path from start
+// to goal for the robot's footprint, the reference length of path_efficiency (SPL, Anderson
+// et al. 2018) and the solvability check for generated scenarios. Definitions and biases:
+// docs/metrics.md.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/scenario.h"
+
+namespace depbench::report {
+
+using sim::Pose2;
+using sim::Vec2;
+
+/// Euclidean distance in metres from `p` (world frame) to the nearest obstacle; 0 on or inside
+/// one; +inf when the world has no obstacles. A wall is the set of points within
+/// thickness / 2 of its polyline (round ends and joints).
+double DistanceToObstacles(const sim::Scenario& scenario, const Vec2& p);
+
+/// Exact distance in metres from the robot's body polygon (sim::BodyPolygon) placed at `pose`
+/// (world frame) to the nearest obstacle; 0 when they touch or overlap; +inf with no obstacles.
+double FootprintClearance(const sim::Scenario& scenario, const Pose2& pose);
+
+/// The two functions above with the obstacle shapes built once, for many queries (a
+/// trajectory's clearance per sample). Keeps no reference to the scenario.
+class ObstacleDistance {
+ public:
+  explicit ObstacleDistance(const sim::Scenario& scenario);
+  ~ObstacleDistance();
+  ObstacleDistance(const ObstacleDistance&) = delete;
+  ObstacleDistance& operator=(const ObstacleDistance&) = delete;
+
+  /// As DistanceToObstacles, metres.
+  double ToPoint(const Vec2& p) const;
+  /// As FootprintClearance, metres.
+  double ToFootprint(const Pose2& pose) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+struct ShortestPathConfig {
+  /// Grid cell edge, metres. 0.05 m: 1/16 of the robot's 0.8 m width, so the discretisation
+  /// error of the clearance test (half a cell diagonal, 3.5 cm) stays below the 10 cm d_safe.
+  double cell_size = 0.05;
+  /// Radius by which obstacles are grown (the robot as a disc around its axle centre), metres.
+  /// Absent: the robot's half-width (0.4 m for the paper's robot), the suggestion.
+  std::optional<double> inflation_radius;
+  /// Refuse grids larger than this many cells (memory guard: 16 M cells is about 260 MB).
+  std::int64_t max_cells = 16'000'000;
+
+  bool Validate(std::string* error) const;
+};
+
+struct ShortestPath {
+  /// Length in metres; +inf when start and goal are not connected.
+  double length_m = 0.0;
+  /// Vertices from start to goal (world frame), empty when disconnected.
+  std::vector<Vec2> points;
+  /// Radius actually used to grow the obstacles, metres.
+  double inflation_radius_m = 0.0;
+  /// Grid size, for the record.
+  int grid_cols = 0;
+  int grid_rows = 0;
+};
+
+/// Any-angle shortest path (Lazy Theta* on an 8-connected grid over sim::WorldBounds, then
+/// line-of-sight shortcutting) for a disc of `inflation_radius` around the robot's axle
+/// centre. False with a message on bad input (bad config, start or goal outside the world or
+/// inside an obstacle, grid too large); a disconnected map is not an error (length +inf).
+bool ComputeShortestPath(const sim::Scenario& scenario, const ShortestPathConfig& config,
+                         ShortestPath* path, std::string* error);
+
+/// ComputeShortestPath with the default config: the length in metres, +inf when
+/// disconnected, NaN with `error` set on bad input.
+double ShortestPathLength(const sim::Scenario& scenario, std::string* error);
+
+/// True when a path exists with the default config. False with `error` set on bad input.
+bool Connected(const sim::Scenario& scenario, std::string* error);
+
+/// FNV-1a over the bit patterns of everything the shortest path depends on: obstacles,
+/// bounds, start and goal positions, robot width. Same geometry = same value.
+std::uint64_t GeometryHash(const sim::Scenario& scenario);
+
+/// Shortest-path lengths per scenario (name + GeometryHash), since suites run many trials of
+/// one map. Thread-safe; a const cache can still fill itself (it only memoises).
+class ShortestPathCache {
+ public:
+  explicit ShortestPathCache(ShortestPathConfig config = {});
+
+  /// As ShortestPathLength, computed once per distinct scenario geometry.
+  double Length(const sim::Scenario& scenario, std::string* error) const;
+
+  /// Number of distinct geometries computed so far.
+  std::size_t size() const;
+
+ private:
+  struct Entry {
+    double length_m = 0.0;
+    std::string error;
+  };
+  ShortestPathConfig config_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::pair<std::string, std::uint64_t>, Entry> entries_;
+};
+
+}  // namespace depbench::report

@@ -1,0 +1,225 @@
+// Distances to obstacles and the shortest path against hand-computed geometry.
+#include "report/shortest_path.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace depbench::report {
+namespace {
+
+using sim::Box;
+using sim::Circle;
+using sim::Polygon;
+using sim::Scenario;
+using sim::Wall;
+
+Scenario World(Vec2 lo, Vec2 hi, Vec2 start, Vec2 goal) {
+  Scenario s;
+  s.name = "test";
+  s.world.bounds = std::pair{lo, hi};
+  s.start = Pose2{start.x(), start.y(), 0.0};
+  s.goal = Pose2{goal.x(), goal.y(), 0.0};
+  return s;  // default robot: 0.8 m wide, body [-0.15, 0.65] x [-0.4, 0.4]
+}
+
+TEST(DistanceToObstacles, BoxCircleWallPolygon) {
+  Scenario s = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  s.world.obstacles.push_back(Box{Vec2(5, 0), Vec2(2, 2), 0.0});  // [4, 6] x [-1, 1]
+  EXPECT_NEAR(DistanceToObstacles(s, Vec2(0, 0)), 4.0, 1e-12);          // to the face x = 4
+  EXPECT_NEAR(DistanceToObstacles(s, Vec2(7, 2)), std::sqrt(2.0), 1e-12);  // to corner (6, 1)
+  EXPECT_EQ(DistanceToObstacles(s, Vec2(5.5, 0.5)), 0.0);              // inside
+
+  Scenario c = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  c.world.obstacles.push_back(Circle{Vec2(0, 5), 1.0});
+  EXPECT_NEAR(DistanceToObstacles(c, Vec2(0, 8)), 2.0, 1e-12);  // 8 - 5 - 1
+  EXPECT_NEAR(DistanceToObstacles(c, Vec2(3, 9)), 4.0, 1e-12);  // |(3, 4)| - 1 = 5 - 1
+
+  Scenario w = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  w.world.obstacles.push_back(Wall{{Vec2(0, 0), Vec2(2, 0), Vec2(2, 2)}, 0.2});
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(1, 1)), 0.9, 1e-12);   // 1 m to either leg - 0.1
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(-1, 0)), 0.9, 1e-12);  // round end: 1 - 0.1
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(3, -1)), std::sqrt(2.0) - 0.1, 1e-12);  // round joint
+  EXPECT_EQ(DistanceToObstacles(w, Vec2(1, 0.05)), 0.0);  // within the 0.1 m half-thickness
+
+  Scenario p = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  // Clockwise triangle (either winding is allowed).
+  p.world.obstacles.push_back(Polygon{{Vec2(0, 3), Vec2(2, 3), Vec2(1, 4)}});
+  EXPECT_NEAR(DistanceToObstacles(p, Vec2(1, 1)), 2.0, 1e-12);  // to the base y = 3
+  EXPECT_EQ(DistanceToObstacles(p, Vec2(1, 3.5)), 0.0);
+
+  // Nearest of several; no obstacles at all is +inf.
+  s.world.obstacles.push_back(Circle{Vec2(-2, 0), 0.5});
+  EXPECT_NEAR(DistanceToObstacles(s, Vec2(0, 0)), 1.5, 1e-12);  // 2 - 0.5 beats the box's 4
+  EXPECT_EQ(DistanceToObstacles(World({-1, -1}, {1, 1}, {0, 0}, {0.5, 0}), Vec2(0, 0)),
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(FootprintClearance, BodyPolygonAtPose) {
+  Scenario s = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  s.world.obstacles.push_back(Box{Vec2(2, 0), Vec2(1, 1), 0.0});  // [1.5, 2.5] x [-0.5, 0.5]
+  // Heading 0: the front edge x = 0.65 faces the box face x = 1.5: 1.5 - 0.65.
+  EXPECT_NEAR(FootprintClearance(s, Pose2{0, 0, 0}), 0.85, 1e-12);
+  // Heading pi/2: the body spans x in [-0.4, 0.4]: 1.5 - 0.4.
+  EXPECT_NEAR(FootprintClearance(s, Pose2{0, 0, std::numbers::pi / 2}), 1.1, 1e-12);
+  // Heading pi: the front points away, the rear edge x = +0.15 faces the box: 1.5 - 0.15.
+  EXPECT_NEAR(FootprintClearance(s, Pose2{0, 0, std::numbers::pi}), 1.35, 1e-12);
+  // Overlap.
+  EXPECT_EQ(FootprintClearance(s, Pose2{1.0, 0, 0}), 0.0);
+
+  Scenario c = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  c.world.obstacles.push_back(Circle{Vec2(0, 2), 0.5});
+  EXPECT_NEAR(FootprintClearance(c, Pose2{0, 0, 0}), 1.1, 1e-12);  // 2 - 0.4 - 0.5
+
+  Scenario k = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  k.world.obstacles.push_back(Box{Vec2(2, 2), Vec2(1, 1), 0.0});  // nearest corner (1.5, 1.5)
+  // Body corner (0.65, 0.4) to box corner (1.5, 1.5): sqrt(0.85^2 + 1.1^2) = sqrt(1.9325).
+  EXPECT_NEAR(FootprintClearance(k, Pose2{0, 0, 0}), std::sqrt(1.9325), 1e-12);
+
+  // A wall segment crossing the body without any vertex inside it: 0.
+  Scenario w = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  w.world.obstacles.push_back(Wall{{Vec2(0.2, -3), Vec2(0.2, 3)}, 0.02});
+  EXPECT_EQ(FootprintClearance(w, Pose2{0, 0, 0}), 0.0);
+
+  // ObstacleDistance gives the same numbers as the one-shot functions.
+  const ObstacleDistance field(k);
+  EXPECT_EQ(field.ToFootprint(Pose2{0, 0, 0}), FootprintClearance(k, Pose2{0, 0, 0}));
+  EXPECT_EQ(field.ToPoint(Vec2(0, 0)), DistanceToObstacles(k, Vec2(0, 0)));
+}
+
+TEST(ShortestPath, EmptyWorldIsTheStraightLine) {
+  const Scenario s = World({-1, -1}, {11, 7}, {0, 0}, {10, 5});
+  std::string error;
+  const double len = ShortestPathLength(s, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_NEAR(len, std::sqrt(125.0), 0.01 * std::sqrt(125.0));  // |(10, 5)| = 11.1803 m
+  EXPECT_TRUE(Connected(s, &error));
+}
+
+TEST(ShortestPath, AroundOneBoxFollowsTheTangents) {
+  // Box [4, 6] x [-1, 1] grown by r = 0.4 (half of the 0.8 m width): a 2 x 2 square with
+  // quarter circles of radius 0.4 at the corners. From (0, 0) to (10, 0) over the top:
+  //   tangent from (0, 0) to the circle at (4, 1): sqrt(|(4, 1)|^2 - 0.4^2) = sqrt(16.84)
+  //     = 4.103657;
+  //   arc from the tangent point to the top (heading 0): the tangent's heading is
+  //     atan2(1, 4) + asin(0.4 / sqrt(17)) = 0.244979 + 0.097167 = 0.342146 rad, so the arc is
+  //     0.4 * 0.342146 = 0.136858;
+  //   straight along y = 1.4 from x = 4 to 6: 2;
+  //   the same on the other side: total 2 * (4.103657 + 0.136858) + 2 = 10.481031 m.
+  const double expected = 2.0 * (std::sqrt(16.84) +
+                                 0.4 * (std::atan2(1.0, 4.0) + std::asin(0.4 / std::sqrt(17.0)))) +
+                          2.0;
+  ASSERT_NEAR(expected, 10.481031, 1e-5);
+  Scenario s = World({-2, -4}, {12, 4}, {0, 0}, {10, 0});
+  s.world.obstacles.push_back(Box{Vec2(5, 0), Vec2(2, 2), 0.0});
+  ShortestPath path;
+  std::string error;
+  ASSERT_TRUE(ComputeShortestPath(s, ShortestPathConfig{}, &path, &error)) << error;
+  EXPECT_NEAR(path.inflation_radius_m, 0.4, 1e-12);
+  EXPECT_NEAR(path.length_m, expected, 0.02 * expected);
+  // The grid may cut the rounded corner by at most a cell, never go through the box:
+  // the straight line (10 m) is not reachable.
+  EXPECT_GT(path.length_m, 10.3);
+  ASSERT_GE(path.points.size(), 3u);
+  EXPECT_EQ(path.points.front(), Vec2(0, 0));
+  EXPECT_EQ(path.points.back(), Vec2(10, 0));
+  double sum = 0.0;
+  for (std::size_t i = 1; i < path.points.size(); ++i) {
+    sum += (path.points[i] - path.points[i - 1]).norm();
+    // Every vertex keeps (nearly) r from the box: at most a cell diagonal less.
+    EXPECT_GE(DistanceToObstacles(s, path.points[i]), 0.4 - 0.05 * std::sqrt(2.0));
+  }
+  EXPECT_NEAR(sum, path.length_m, 1e-9);
+  EXPECT_EQ(path.grid_cols, 280);  // 14 m / 0.05
+  EXPECT_EQ(path.grid_rows, 160);  // 8 m / 0.05
+}
+
+// A wall across the world x = 5 with an opening between y = 2.5 and y = 2.5 + gap (wall
+// ends are round, thickness 0.1, so the free opening is gap - 0.1 wide).
+Scenario Doorway(double wall_end_gap) {
+  Scenario s = World({0, 0}, {10, 6}, {2, 3}, {8, 3});
+  const double lo = 3.0 - 0.5 * wall_end_gap, hi = 3.0 + 0.5 * wall_end_gap;
+  s.world.obstacles.push_back(Wall{{Vec2(5, -1), Vec2(5, lo)}, 0.1});
+  s.world.obstacles.push_back(Wall{{Vec2(5, hi), Vec2(5, 7)}, 0.1});
+  return s;
+}
+
+TEST(ShortestPath, GapNarrowerThanTheRobotIsDisconnected) {
+  std::string error;
+  // Opening 0.8 - 0.1 = 0.7 m < 0.8 m width.
+  const double narrow = ShortestPathLength(Doorway(0.8), &error);
+  EXPECT_TRUE(error.empty()) << error;
+  EXPECT_EQ(narrow, std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(Connected(Doorway(0.8), &error));
+  EXPECT_TRUE(error.empty()) << error;
+  // Opening 1.0 - 0.1 = 0.9 m > 0.8 m: straight through the middle, 8 - 2 = 6 m.
+  const double wide = ShortestPathLength(Doorway(1.0), &error);
+  EXPECT_NEAR(wide, 6.0, 0.01 * 6.0);
+  EXPECT_TRUE(Connected(Doorway(1.0), &error));
+  // A smaller inflation radius opens the narrow door.
+  ShortestPathConfig thin;
+  thin.inflation_radius = 0.3;
+  ShortestPath path;
+  ASSERT_TRUE(ComputeShortestPath(Doorway(0.8), thin, &path, &error)) << error;
+  EXPECT_NEAR(path.length_m, 6.0, 0.01 * 6.0);
+}
+
+TEST(ShortestPath, StartCloserThanTheRadiusCanLeave) {
+  // The robot parked 0.3 m from a wall (less than r = 0.4) still finds its way out.
+  Scenario s = World({0, 0}, {10, 6}, {1, 0.4}, {9, 3});
+  s.world.obstacles.push_back(Wall{{Vec2(-1, 0), Vec2(11, 0)}, 0.2});  // surface y = 0.1
+  std::string error;
+  const double len = ShortestPathLength(s, &error);
+  EXPECT_TRUE(error.empty()) << error;
+  const double straight = (Vec2(9, 3) - Vec2(1, 0.4)).norm();  // sqrt(64 + 6.76) = 8.4119
+  EXPECT_GE(len, straight - 1e-9);
+  EXPECT_NEAR(len, straight, 0.01 * straight);
+}
+
+TEST(ShortestPath, BadInputIsAnErrorNotAPath) {
+  std::string error;
+  Scenario outside = World({0, 0}, {10, 6}, {-1, 3}, {8, 3});
+  EXPECT_TRUE(std::isnan(ShortestPathLength(outside, &error)));
+  EXPECT_NE(error.find("start position lies outside the world bounds"), std::string::npos) << error;
+
+  Scenario blocked = World({0, 0}, {10, 6}, {2, 3}, {8, 3});
+  blocked.world.obstacles.push_back(Circle{Vec2(8, 3), 0.5});
+  error.clear();
+  EXPECT_TRUE(std::isnan(ShortestPathLength(blocked, &error)));
+  EXPECT_NE(error.find("goal position lies inside an obstacle"), std::string::npos) << error;
+
+  ShortestPathConfig bad;
+  bad.cell_size = 0.0;
+  ShortestPath path;
+  EXPECT_FALSE(ComputeShortestPath(Doorway(1.0), bad, &path, &error));
+  EXPECT_NE(error.find("cell_size"), std::string::npos) << error;
+
+  ShortestPathConfig tiny;
+  tiny.max_cells = 1000;  // 200 x 120 cells needed
+  EXPECT_FALSE(ComputeShortestPath(Doorway(1.0), tiny, &path, &error));
+  EXPECT_NE(error.find("max_cells"), std::string::npos) << error;
+}
+
+TEST(ShortestPathCache, OneComputationPerGeometry) {
+  const ShortestPathCache cache;
+  std::string error;
+  const double a = cache.Length(Doorway(1.0), &error);
+  const double b = cache.Length(Doorway(1.0), &error);
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, ShortestPathLength(Doorway(1.0), &error));
+  // Same name, different geometry: a new entry with its own answer.
+  EXPECT_EQ(cache.Length(Doorway(0.8), &error), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_NE(GeometryHash(Doorway(1.0)), GeometryHash(Doorway(0.8)));
+  // The start pose's heading does not change the path, so not the hash either.
+  Scenario turned = Doorway(1.0);
+  turned.start.theta = 1.0;
+  EXPECT_EQ(GeometryHash(turned), GeometryHash(Doorway(1.0)));
+}
+
+}  // namespace
+}  // namespace depbench::report
