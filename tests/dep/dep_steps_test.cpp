@@ -1,0 +1,402 @@
+// DEP's six steps one by one, Eqs. (14)-(28), with hand-computed values.
+#include "planners/dep/dep_steps.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "tests/dep/dep_scans.h"
+
+namespace depbench::planners {
+namespace {
+
+using dep_test::Beam;
+using dep_test::Deg;
+using dep_test::EmptyScan;
+using dep_test::SetArc;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTol = 1e-9;
+
+// ---- Step 1, Eq. (14) ----
+
+TEST(DepDetect, KeepsOnlyReturnsInsideRangeMinAndDMax) {
+  Scan s = EmptyScan(8);
+  s.range_min = 0.15;
+  s.ranges = {kNoReturn,  // 0: no return
+              0.15,       // 1: = range_min, excluded (strict)
+              0.16,       // 2: in
+              2.0,        // 3: = d_max, in (<=)
+              2.0001,     // 4: beyond d_max
+              std::numeric_limits<double>::quiet_NaN(),
+              std::numeric_limits<double>::infinity(),
+              1.0};       // 7: in
+  std::vector<int> c;
+  const double min_range = dep::DetectCollisions(s, 2.0, &c);
+  EXPECT_EQ(c, (std::vector<int>{2, 3, 7}));
+  EXPECT_DOUBLE_EQ(min_range, 0.16);
+}
+
+TEST(DepDetect, NothingDetectedGivesInfiniteMinimum) {
+  std::vector<int> c{1, 2};
+  EXPECT_TRUE(std::isinf(dep::DetectCollisions(EmptyScan(360), 2.0, &c)));
+  EXPECT_TRUE(c.empty());
+}
+
+// ---- Step 2, Eq. (15) ----
+
+TEST(DepCluster, DeltaMaxConvertsRadiansToBeams) {
+  // 3 deg over 1 deg spacing = 3 beams; over 0.5 deg = 6; over 4 deg = 0.75 -> at least 1.
+  EXPECT_EQ(dep::DeltaMaxBeams(Deg(3.0), 360), 3);
+  EXPECT_EQ(dep::DeltaMaxBeams(Deg(3.0), 720), 6);
+  EXPECT_EQ(dep::DeltaMaxBeams(Deg(3.0), 90), 1);
+  EXPECT_EQ(dep::DeltaMaxBeams(0.0, 360), 1);
+}
+
+TEST(DepCluster, SplitsWhereTheIndexGapExceedsDeltaMax) {
+  // 12 -> 15 is a gap of 3 (<= 3, two missing beams bridged); 15 -> 19 is 4 > 3: split.
+  const std::vector<int> c{10, 11, 12, 15, 19, 20};
+  std::vector<dep::Obstacle> o;
+  dep::ClusterObstacles(c, 360, 3, &o);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].right, 10);
+  EXPECT_EQ(o[0].left, 15);
+  EXPECT_EQ(o[1].right, 19);
+  EXPECT_EQ(o[1].left, 20);
+}
+
+TEST(DepCluster, ObstacleStraddlingBeamZeroIsOne) {
+  // 359 -> 0 (+360) is a gap of 1: the runs {357..359} and {0..2} are one obstacle, listed
+  // last with right edge 357 (i_R) and left edge 2 (i_L).
+  const std::vector<int> c{0, 1, 2, 100, 101, 357, 358, 359};
+  std::vector<dep::Obstacle> o;
+  dep::ClusterObstacles(c, 360, 3, &o);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].right, 100);
+  EXPECT_EQ(o[0].left, 101);
+  EXPECT_EQ(o[1].right, 357);
+  EXPECT_EQ(o[1].left, 2);
+}
+
+TEST(DepCluster, WrapGapIsMeasuredLikeAnyOther) {
+  std::vector<dep::Obstacle> o;
+  // 358 -> 1 + 360 = 361: gap 3 <= 3, merged (beams 359 and 0 missing).
+  dep::ClusterObstacles(std::vector<int>{1, 2, 358}, 360, 3, &o);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o[0].right, 358);
+  EXPECT_EQ(o[0].left, 2);
+  // 358 -> 2 + 360 = 362: gap 4 > 3, two one-beam obstacles.
+  dep::ClusterObstacles(std::vector<int>{2, 358}, 360, 3, &o);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].right, 2);
+  EXPECT_EQ(o[1].right, 358);
+}
+
+TEST(DepCluster, FullCircleIsEnclosed) {
+  std::vector<int> all(360);
+  for (int i = 0; i < 360; ++i) all[static_cast<std::size_t>(i)] = i;
+  std::vector<dep::Obstacle> o;
+  dep::ClusterObstacles(all, 360, 3, &o);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_TRUE(dep::IsEnclosed(o, 360));
+  // Beam 359 missing: 358 -> 0 + 360 is a gap of 2, still closed.
+  all.pop_back();
+  dep::ClusterObstacles(all, 360, 3, &o);
+  EXPECT_TRUE(dep::IsEnclosed(o, 360));
+  // 0..355: 355 -> 360 is a gap of 5 > 3: one obstacle with a 4-beam hole, not enclosed.
+  all.resize(356);
+  dep::ClusterObstacles(all, 360, 3, &o);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_FALSE(dep::IsEnclosed(o, 360));
+  EXPECT_EQ(o[0].right, 0);
+  EXPECT_EQ(o[0].left, 355);
+}
+
+// ---- Step 3, Eqs. (16)-(18) ----
+
+// Two posts at range d, left post beams 30..35, right post 325..330 (i.e. -35..-30 deg).
+std::vector<dep::Segment> TwoPosts(double d) {
+  Scan s = EmptyScan(360);
+  SetArc(&s, 30, 35, d);
+  SetArc(&s, -35, -30, d);
+  std::vector<int> c;
+  dep::DetectCollisions(s, 2.0, &c);
+  std::vector<dep::Obstacle> o;
+  dep::ClusterObstacles(c, 360, 3, &o);
+  std::vector<dep::Segment> seg;
+  dep::ValidateSegments(o, s.ranges, 1.5, &seg);  // C_min = 0.8 + 2 * 0.35 = 1.5
+  return seg;
+}
+
+TEST(DepSegments, GapJustWiderThanCMinIsValid) {
+  // Front gap: left edge of the right post (330) to the right edge of the left post (30):
+  // gamma = 60 deg, S = sqrt(d^2 + d^2 - 2 d^2 cos 60) = d = 1.51 >= 1.5.
+  const std::vector<dep::Segment> seg = TwoPosts(1.51);
+  ASSERT_EQ(seg.size(), 2u);
+  // Obstacles are {30..35}, {325..330}: segment 0 is 35 -> 325, the back (290 deg).
+  EXPECT_EQ(seg[0].left_edge, 35);
+  EXPECT_EQ(seg[0].right_edge, 325);
+  EXPECT_NEAR(seg[0].gamma, Deg(290), kTol);
+  EXPECT_TRUE(seg[0].valid);
+  EXPECT_EQ(seg[1].left_edge, 330);
+  EXPECT_EQ(seg[1].right_edge, 30);
+  EXPECT_NEAR(seg[1].gamma, kPi / 3.0, kTol);
+  EXPECT_NEAR(seg[1].length, 1.51, kTol);
+  EXPECT_TRUE(seg[1].valid);
+}
+
+TEST(DepSegments, GapJustNarrowerThanCMinIsInvalid) {
+  // S = d = 1.49 < 1.5.
+  const std::vector<dep::Segment> seg = TwoPosts(1.49);
+  ASSERT_EQ(seg.size(), 2u);
+  EXPECT_NEAR(seg[1].length, 1.49, kTol);
+  EXPECT_FALSE(seg[1].valid);
+  EXPECT_TRUE(seg[0].valid);  // 290 deg >= 180: the way round the back stays open
+}
+
+TEST(DepSegments, OneObstacleGivesTheRestOfTheCircle) {
+  // A post over beams 0..2 at 1 m: segment 2 -> 0, gamma = 358 deg; the literal chord is
+  // sqrt(1 + 1 - 2 cos 358) = 2 sin(1 deg) = 0.0349048, far below C_min, but gamma >= pi:
+  // valid (the post can be passed on either side).
+  const std::vector<dep::Obstacle> o{{0, 2}};
+  std::vector<double> ranges(360, kNoReturn);
+  ranges[0] = ranges[1] = ranges[2] = 1.0;
+  std::vector<dep::Segment> seg;
+  dep::ValidateSegments(o, ranges, 1.5, &seg);
+  ASSERT_EQ(seg.size(), 1u);
+  EXPECT_EQ(seg[0].left_edge, 2);
+  EXPECT_EQ(seg[0].right_edge, 0);
+  EXPECT_NEAR(seg[0].gamma, Deg(358), kTol);
+  EXPECT_NEAR(seg[0].length, 2.0 * std::sin(Deg(1)), kTol);  // 0.0349048
+  EXPECT_TRUE(seg[0].valid);
+}
+
+TEST(DepSegments, OneBeamObstacleLeavesTheWholeCircle) {
+  const std::vector<dep::Obstacle> o{{90, 90}};
+  std::vector<double> ranges(360, kNoReturn);
+  ranges[90] = 1.0;
+  std::vector<dep::Segment> seg;
+  dep::ValidateSegments(o, ranges, 1.5, &seg);
+  ASSERT_EQ(seg.size(), 1u);
+  EXPECT_NEAR(seg[0].gamma, 2.0 * kPi, kTol);
+  EXPECT_NEAR(seg[0].length, 0.0, 1e-7);  // sqrt(2 - 2 cos 2pi)
+  EXPECT_TRUE(seg[0].valid);
+}
+
+TEST(DepSegments, HalfCircleGapIsValidAndChordIsTheSum) {
+  // Two one-beam obstacles ahead (0) and behind (180), at 0.3 m and 0.4 m: both gaps are
+  // exactly pi; S = sqrt(0.09 + 0.16 + 2 * 0.12) = 0.7 < 1.5, valid since gamma >= pi.
+  const std::vector<dep::Obstacle> o{{0, 0}, {180, 180}};
+  std::vector<double> ranges(360, kNoReturn);
+  ranges[0] = 0.3;
+  ranges[180] = 0.4;
+  std::vector<dep::Segment> seg;
+  dep::ValidateSegments(o, ranges, 1.5, &seg);
+  ASSERT_EQ(seg.size(), 2u);
+  for (const dep::Segment& s : seg) {
+    EXPECT_NEAR(s.gamma, kPi, kTol);
+    EXPECT_NEAR(s.length, 0.7, kTol);
+    EXPECT_TRUE(s.valid);
+  }
+}
+
+TEST(DepSegments, EnclosedGivesNoSegment) {
+  const std::vector<dep::Obstacle> o{{0, 359}};
+  std::vector<double> ranges(360, 1.0);
+  std::vector<dep::Segment> seg{dep::Segment{}};
+  dep::ValidateSegments(o, ranges, 1.5, &seg);
+  EXPECT_TRUE(seg.empty());
+}
+
+// ---- Step 4, Eqs. (19)-(22) ----
+
+TEST(DepEvasion, PointSitsDIntBesideTheEdge) {
+  // d = 1, d_int = 0.75: h = sqrt(1 + 0.5625) = 1.25, beta = atan2(0.75, 1): cos 0.8, sin 0.6.
+  // P_L = 1.25 (0.8, 0.6) = (1.0, 0.75); P_R = (1.0, -0.75).
+  const Pose2 lidar{0.0, 0.0, 0.0};
+  const Vec2 l = dep::EvasionPoint(lidar, 0.0, 1.0, 0.75, +1.0);
+  const Vec2 r = dep::EvasionPoint(lidar, 0.0, 1.0, 0.75, -1.0);
+  EXPECT_NEAR(l.x(), 1.0, kTol);
+  EXPECT_NEAR(l.y(), 0.75, kTol);
+  EXPECT_NEAR(r.x(), 1.0, kTol);
+  EXPECT_NEAR(r.y(), -0.75, kTol);
+}
+
+TEST(DepEvasion, MountOffsetAndYawMoveThePoints) {
+  RobotGeometry robot;
+  const Pose2 pose{1.0, 2.0, kPi / 2.0};
+  // Mount (0.35, 0, 0): LiDAR at (1, 2.35) facing +y. Beam 0, d = 1: the local point
+  // (1.0, 0.75) rotated by pi/2 is (-0.75, 1.0): P_L = (0.25, 3.35).
+  robot.lidar_mount = Pose2{0.35, 0.0, 0.0};
+  Vec2 p = dep::EvasionPoint(dep::LidarPose(pose, robot), 0.0, 1.0, 0.75, +1.0);
+  EXPECT_NEAR(p.x(), 0.25, kTol);
+  EXPECT_NEAR(p.y(), 3.35, kTol);
+  // Mount (0, 0, 0): the LiDAR at the axle, (1, 2): P_L = (0.25, 3.0).
+  robot.lidar_mount = Pose2{0.0, 0.0, 0.0};
+  p = dep::EvasionPoint(dep::LidarPose(pose, robot), 0.0, 1.0, 0.75, +1.0);
+  EXPECT_NEAR(p.x(), 0.25, kTol);
+  EXPECT_NEAR(p.y(), 3.0, kTol);
+  // Mount (0.35, 0.1, -pi/2): LiDAR at (1 - 0.1, 2 + 0.35) = (0.9, 2.35) facing +x (yaw
+  // pi/2 - pi/2 = 0): P_L = (0.9 + 1.0, 2.35 + 0.75) = (1.9, 3.1).
+  robot.lidar_mount = Pose2{0.35, 0.1, -kPi / 2.0};
+  p = dep::EvasionPoint(dep::LidarPose(pose, robot), 0.0, 1.0, 0.75, +1.0);
+  EXPECT_NEAR(p.x(), 1.9, kTol);
+  EXPECT_NEAR(p.y(), 3.1, kTol);
+}
+
+TEST(DepEvasion, PairUsesLeftEdgePlusBetaAndRightEdgeMinusBeta) {
+  // Front gap of the posts at 1.51 m, LiDAR at (0.35, 0): i_L = 330 (-30 deg), i_R = 30.
+  // P_L = edge + 0.75 (-sin a, cos a) = (1.51 cos30, -0.755) + 0.75 (0.5, 0.866025)
+  //     = (1.307698 + 0.375, -0.755 + 0.649519) + (0.35, 0) = (2.032698, -0.105481).
+  std::vector<double> ranges(360, kNoReturn);
+  ranges[330] = ranges[30] = 1.51;
+  dep::Segment s;
+  s.left_edge = 330;
+  s.right_edge = 30;
+  const dep::EvasionPair p = dep::EvasionPoints(s, ranges, Pose2{0.35, 0.0, 0.0}, 0.75);
+  EXPECT_NEAR(p.left.x(), 2.0326983597145025, kTol);
+  EXPECT_NEAR(p.left.y(), -0.10548094716167095, kTol);
+  EXPECT_NEAR(p.right.x(), 2.0326983597145025, kTol);
+  EXPECT_NEAR(p.right.y(), 0.10548094716167095, kTol);
+}
+
+// ---- Step 5, Sec. 3.5 ----
+
+struct VisCase {
+  Scan scan = EmptyScan(360);
+  std::vector<int> collision;
+  double min_range = 0.0;
+  dep::BeamTable table;
+  dep::Visibility Check(const Vec2& goal) {
+    min_range = dep::DetectCollisions(scan, 2.0, &collision);
+    table.Build(360);
+    return dep::CheckGoalVisible(collision, scan.ranges, table, min_range, Pose2{}, goal, 0.75);
+  }
+};
+
+TEST(DepVisibility, CloserThanEveryObstacleAloneMakesItVisible) {
+  // Goal (0.5, 0): 0.5 < min d_i = 0.67082 -> (a);
+  // corridor: along 0.3 in [0, 0.5], lateral 0.6 < 0.75 -> blocked, (b) false.
+  // 3600 beams (0.1 deg) so the bearing is a beam: beam 634 at 63.4 deg, 0.67082 m, i.e.
+  // the point (0.67082 cos 63.4, 0.67082 sin 63.4) = (0.300366, 0.599817).
+  Scan s = EmptyScan(3600);
+  s.ranges[634] = 0.67082;
+  std::vector<int> c;
+  const double min_range = dep::DetectCollisions(s, 2.0, &c);
+  dep::BeamTable t;
+  t.Build(3600);
+  ASSERT_NEAR(0.67082 * std::sin(Deg(63.4)), 0.599817, 1e-6);
+  const dep::Visibility vis =
+      dep::CheckGoalVisible(c, s.ranges, t, min_range, Pose2{}, Vec2(0.5, 0.0), 0.75);
+  EXPECT_TRUE(vis.closer);
+  EXPECT_FALSE(vis.corridor_free);
+  EXPECT_TRUE(vis.visible());
+}
+
+TEST(DepVisibility, FreeCorridorAloneMakesItVisible) {
+  // Points at 90 deg (0, 1) and 60 deg (0.5, 0.866025), both 1 m away; goal (3, 0):
+  // (a) 3 > 1 false; (b) laterals 1.0 and 0.866 >= 0.75: free.
+  VisCase v;
+  v.scan.ranges[90] = 1.0;
+  v.scan.ranges[60] = 1.0;
+  const dep::Visibility vis = v.Check(Vec2(3.0, 0.0));
+  EXPECT_FALSE(vis.closer);
+  EXPECT_TRUE(vis.corridor_free);
+  EXPECT_TRUE(vis.visible());
+}
+
+TEST(DepVisibility, HiddenWhenBothFail) {
+  // Point (1.5, 0) on the axis; goal (3, 0): 3 > 1.5 and lateral 0 < 0.75.
+  VisCase v;
+  v.scan.ranges[0] = 1.5;
+  const dep::Visibility vis = v.Check(Vec2(3.0, 0.0));
+  EXPECT_FALSE(vis.closer);
+  EXPECT_FALSE(vis.corridor_free);
+  EXPECT_FALSE(vis.visible());
+}
+
+TEST(DepVisibility, CorridorIgnoresPointsBehindAndBeyondAndOnTheBorder) {
+  VisCase v;
+  v.scan.ranges[180] = 0.5;  // (-0.5, 0): along -0.5 < 0, behind the LiDAR
+  v.scan.ranges[0] = 1.5;    // (1.5, 0): along 1.5 > |goal| = 1.2, beyond the goal
+  v.scan.ranges[90] = 0.75;  // (0, 0.75): lateral exactly 0.75, not strictly inside
+  const dep::Visibility vis = v.Check(Vec2(1.2, 0.0));
+  EXPECT_TRUE(vis.corridor_free);
+  EXPECT_FALSE(vis.closer);  // 1.2 > min d_i = 0.5
+}
+
+// ---- Step 6, Eqs. (24)-(28) ----
+
+TEST(DepCost, HandComputedTerms) {
+  // P = (1, 1), robot (0, 0, 0), goal (2, 0), d_max 2:
+  // J_dist = (sqrt2 + sqrt2) / 4 = 0.7071068; J_angle = (pi/4) / pi = 0.25;
+  // J = 1 * 0.7071068 + 0.5 * 0.25 = 0.8321068.
+  const DepConfig cfg;
+  const Candidate c = dep::ScoreCandidate(Vec2(1, 1), Pose2{}, Vec2(2, 0), cfg, false);
+  EXPECT_NEAR(c.j_dist, 0.7071067811865476, kTol);
+  EXPECT_NEAR(c.j_angle, 0.25, kTol);
+  EXPECT_NEAR(c.cost, 0.8321067811865476, kTol);
+  EXPECT_FALSE(c.is_goal);
+}
+
+TEST(DepCost, AngleIsWrapped) {
+  // Heading 3 rad, point at bearing -3 rad (unit distance): raw |-3 - 3| = 6 > pi; wrapped
+  // |-6 + 2 pi| = 0.2831853, / pi = 0.0901407. Goal at the origin: J_dist = (1 + 1) / 4.
+  const DepConfig cfg;
+  const Candidate c = dep::ScoreCandidate(Vec2(std::cos(-3.0), std::sin(-3.0)),
+                                          Pose2{0, 0, 3.0}, Vec2(0, 0), cfg, false);
+  EXPECT_NEAR(c.j_angle, 0.0901406828972559, kTol);
+  EXPECT_NEAR(c.j_dist, 0.5, kTol);
+  // Straight behind: J_angle = 1.
+  EXPECT_NEAR(dep::ScoreCandidate(Vec2(-1, 0), Pose2{}, Vec2(0, 0), cfg, false).j_angle, 1.0,
+              kTol);
+}
+
+TEST(DepCost, PointAtTheAxleHasNoTurn) {
+  // atan2(0, 0) would read as "turn to 0 rad"; heading 2 rad would give 2/pi. It is 0.
+  const DepConfig cfg;
+  const Candidate c = dep::ScoreCandidate(Vec2(1, 1), Pose2{1, 1, 2.0}, Vec2(1, 3), cfg, true);
+  EXPECT_EQ(c.j_angle, 0.0);
+  EXPECT_NEAR(c.j_dist, 0.5, kTol);  // (0 + 2) / 4
+}
+
+TEST(DepCost, MinimumWinsEarliestOnTies) {
+  std::vector<Candidate> c(3);
+  c[0].cost = 0.7;
+  c[1].cost = 0.5;
+  c[2].cost = 0.5;
+  EXPECT_EQ(dep::SelectMinCost(c), 1);
+  EXPECT_EQ(dep::SelectMinCost(std::vector<Candidate>{}), -1);
+}
+
+// ---- Fallback ----
+
+TEST(DepOpening, WidestSegmentThenSmallerTurn) {
+  std::vector<double> ranges(360, 1.0);
+  std::vector<dep::Segment> seg(3);
+  // 20 deg gap from 100 -> mid 110; 30 deg gap from 200 -> mid 215 = -145 deg;
+  // 30 deg gap from 300 -> mid 315 = -45: as wide, smaller turn, wins.
+  seg[0].left_edge = 100;
+  seg[0].gamma = Deg(20);
+  seg[1].left_edge = 200;
+  seg[1].gamma = Deg(30);
+  seg[2].left_edge = 300;
+  seg[2].gamma = Deg(30);
+  const dep::Opening o = dep::FindOpening(seg, ranges);
+  EXPECT_TRUE(o.is_gap);
+  EXPECT_NEAR(o.angle, Deg(-45), kTol);
+}
+
+TEST(DepOpening, EnclosedTurnsToTheLongestReturn) {
+  std::vector<double> ranges(360, 1.0);
+  ranges[100] = 1.2;
+  const dep::Opening o = dep::FindOpening(std::vector<dep::Segment>{}, ranges);
+  EXPECT_FALSE(o.is_gap);
+  EXPECT_NEAR(o.angle, Deg(100), kTol);
+}
+
+}  // namespace
+}  // namespace depbench::planners
