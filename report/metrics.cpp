@@ -1,0 +1,192 @@
+#include "report/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace depbench::report {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Below this path length, metres, angle_over_length is reported as 0: a spin in place has no
+// length to divide by, and a micrometre of physics jitter would turn it into 1e6 rad/m.
+constexpr double kMinLengthForAngleOverLength = 1e-6;
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json ToJson(const CycleStats& s, bool with_p95) {
+  nlohmann::json j;
+  j["mean"] = Number(s.mean);
+  j["median"] = Number(s.median);
+  if (with_p95) j["p95"] = Number(s.p95);
+  j["max"] = Number(s.max);
+  return j;
+}
+
+}  // namespace
+
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const double h = double(values.size() - 1) * std::clamp(q, 0.0, 1.0);
+  const auto lo = std::size_t(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - double(lo)) * (values[hi] - values[lo]);
+}
+
+CycleStats Summarize(const std::vector<double>& values) {
+  CycleStats s;
+  if (values.empty()) return s;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / double(values.size());
+  s.median = Percentile(values, 0.5);
+  s.p95 = Percentile(values, 0.95);
+  s.max = *std::max_element(values.begin(), values.end());
+  return s;
+}
+
+double PeakRssMb() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmHWM:", 0) != 0) continue;
+    std::istringstream fields(line.substr(6));
+    double kib = 0.0;
+    if (fields >> kib) return kib / 1024.0;
+    return 0.0;
+  }
+  return 0.0;
+}
+
+RunMetrics ComputeRunMetrics(const sim::Scenario& scenario, const sim::RunRecord& record,
+                             const ShortestPathCache* cache) {
+  RunMetrics m;
+  m.time_s = record.sim_time_s;
+  m.collisions = record.contacts.count;
+  m.danger_distance_m = record.danger_distance_m;
+
+  const std::vector<sim::TrajectorySample>& tr = record.trajectory;
+  const std::size_t n = tr.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    m.path_length_m += (tr[i].truth.position() - tr[i - 1].truth.position()).norm();
+    m.heading_change_rad += std::abs(planners::WrapAngle(tr[i].truth.theta - tr[i - 1].truth.theta));
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Vec2 dx0 = tr[i].truth.position() - tr[i - 1].truth.position();
+    const Vec2 dx1 = tr[i + 1].truth.position() - tr[i].truth.position();
+    m.path_smoothness += (dx1 - dx0).squaredNorm();
+  }
+  double accel_sum = 0.0;
+  int accel_count = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double dt = tr[i].t - tr[i - 1].t;
+    if (!(dt > 0.0)) continue;  // duplicate stamps carry no rate information
+    accel_sum += std::abs(tr[i].v - tr[i - 1].v) / dt;
+    ++accel_count;
+  }
+  m.velocity_smoothness = accel_count > 0 ? accel_sum / accel_count : 0.0;
+  m.angle_over_length = m.path_length_m >= kMinLengthForAngleOverLength
+                            ? m.heading_change_rad / m.path_length_m
+                            : 0.0;
+  for (const sim::TrajectorySample& s : tr) {
+    m.max_abs_angular_velocity = std::max(m.max_abs_angular_velocity, std::abs(s.omega));
+  }
+
+  const ObstacleDistance field(scenario);
+  if (n == 0) {
+    // Nothing logged: the robot stood at its start pose.
+    m.min_clearance_m = field.ToFootprint(scenario.start);
+  } else {
+    m.min_clearance_m = kInf;
+    int in_danger = 0;
+    for (const sim::TrajectorySample& s : tr) {
+      const double c = field.ToFootprint(s.truth);
+      m.min_clearance_m = std::min(m.min_clearance_m, c);
+      if (c <= record.danger_distance_m) ++in_danger;
+    }
+    m.time_in_danger_pct = 100.0 * in_danger / double(n);
+    const sim::TrajectorySample& last = tr.back();
+    m.odometry_error_m = (last.odom.position() - last.truth.position()).norm();
+    m.odometry_heading_error_rad = std::abs(planners::WrapAngle(last.odom.theta - last.truth.theta));
+  }
+
+  for (std::size_t i = 1; i < record.cycles.size(); ++i) {
+    const Vec2 d = record.cycles[i].output.target - record.cycles[i - 1].output.target;
+    if (d.norm() > kTargetSwitchTolerance) ++m.target_switches;
+  }
+
+  std::string error;
+  m.shortest_path_m = cache ? cache->Length(scenario, &error) : ShortestPathLength(scenario, &error);
+  if (std::isnan(m.shortest_path_m)) m.shortest_path_m = kInf;  // bad geometry: no reference
+  if (!std::isfinite(m.shortest_path_m)) {
+    m.path_efficiency = 0.0;
+  } else {
+    const double denom = std::max(m.path_length_m, m.shortest_path_m);
+    m.path_efficiency = denom > 0.0 ? m.shortest_path_m / denom : 1.0;
+  }
+  m.spl = record.outcome == sim::Outcome::kSuccess ? m.path_efficiency : 0.0;
+  return m;
+}
+
+CpuMetrics ComputeCpuMetrics(const sim::Scenario& scenario, const sim::RunRecord& record) {
+  CpuMetrics c;
+  std::vector<double> wall, cpu, percent;
+  wall.reserve(record.cycles.size());
+  cpu.reserve(record.cycles.size());
+  percent.reserve(record.cycles.size());
+  // Planning period 1 / rate_hz s = 1e6 / rate_hz us, so percent = 100 cpu_us rate_hz / 1e6.
+  const double rate = scenario.lidar.rate_hz;
+  for (const sim::PlanCycle& cycle : record.cycles) {
+    wall.push_back(cycle.wall_us);
+    cpu.push_back(cycle.cpu_us);
+    percent.push_back(rate > 0.0 ? cycle.cpu_us * rate * 1e-4 : 0.0);
+  }
+  c.planner_us = Summarize(wall);
+  c.planner_cpu_us = Summarize(cpu);
+  c.planner_cpu_percent = Summarize(percent);
+  c.plan_cycles = int(record.cycles.size());
+  c.peak_rss_mb = PeakRssMb();
+  c.wall_s = record.wall_s;
+  c.real_time_factor = record.wall_s > 0.0 ? record.sim_time_s / record.wall_s : 0.0;
+  return c;
+}
+
+nlohmann::json ToJson(const RunMetrics& m) {
+  nlohmann::json j;
+  j["time_s"] = Number(m.time_s);
+  j["path_length_m"] = Number(m.path_length_m);
+  j["collisions"] = m.collisions;
+  j["shortest_path_m"] = Number(m.shortest_path_m);
+  j["path_efficiency"] = Number(m.path_efficiency);
+  j["spl"] = Number(m.spl);
+  j["min_clearance_m"] = Number(m.min_clearance_m);
+  j["time_in_danger_pct"] = Number(m.time_in_danger_pct);
+  j["danger_distance_m"] = Number(m.danger_distance_m);
+  j["path_smoothness"] = Number(m.path_smoothness);
+  j["velocity_smoothness"] = Number(m.velocity_smoothness);
+  j["heading_change_rad"] = Number(m.heading_change_rad);
+  j["angle_over_length"] = Number(m.angle_over_length);
+  j["max_abs_angular_velocity"] = Number(m.max_abs_angular_velocity);
+  j["target_switches"] = m.target_switches;
+  j["odometry_error_m"] = Number(m.odometry_error_m);
+  j["odometry_heading_error_rad"] = Number(m.odometry_heading_error_rad);
+  return j;
+}
+
+nlohmann::json ToJson(const CpuMetrics& c) {
+  nlohmann::json j;
+  j["planner_us"] = ToJson(c.planner_us, true);
+  j["planner_cpu_us"] = ToJson(c.planner_cpu_us, true);
+  j["planner_cpu_percent"] = ToJson(c.planner_cpu_percent, false);
+  j["plan_cycles"] = c.plan_cycles;
+  j["peak_rss_mb"] = Number(c.peak_rss_mb);
+  j["wall_s"] = Number(c.wall_s);
+  j["real_time_factor"] = Number(c.real_time_factor);
+  return j;
+}
+
+}  // namespace depbench::report
