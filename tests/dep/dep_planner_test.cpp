@@ -1,0 +1,539 @@
+// The DEP planner end to end on synthetic scans: choices, fallback, parameters, Reset,
+// degenerate input. Expected numbers are worked out in the comments (LiDAR frame first,
+// then + the mount).
+#include "planners/dep/dep.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "planners/registry.h"
+#include "tests/dep/dep_scans.h"
+
+namespace depbench::planners {
+namespace {
+
+using dep_test::Deg;
+using dep_test::EmptyScan;
+using dep_test::SetArc;
+using dep_test::SetWallX;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTol = 1e-9;
+
+struct Rig {
+  std::unique_ptr<Planner> planner = CreateDepPlanner();
+  Scan scan = EmptyScan(360);
+  Pose2 pose;
+  Pose2 goal{5.0, 0.0, 0.0};
+  RobotGeometry robot;  // width 0.8, mount (0.35, 0, 0): C_min 1.5, d_int 0.75
+
+  PlannerOutput Plan() {
+    return planner->Plan(PlannerInput{scan, pose, goal, robot, 0.0});
+  }
+  const PlanDiagnostics& diag() const { return planner->diagnostics(); }
+  std::string mode() const { return diag().mode; }
+};
+
+// Wall x = 1 in the LiDAR frame seen by beams -45..45 deg (ranges 1 / cos a): one obstacle
+// straddling beam 0, edges i_R = 315 (-45 deg) and i_L = 45, both at sqrt(2), edge points
+// (1, +-1). One segment 45 -> 315, gamma 270 deg >= pi: valid.
+void WallAhead(Rig* rig) { SetWallX(&rig->scan, 1.0, -45, 45); }
+
+TEST(DepPlanner, RegisteredAfterDirect) {
+  const std::vector<PlannerInfo>& all = AllPlanners();
+  ASSERT_GE(all.size(), 2u);
+  EXPECT_STREQ(all[0].name, "direct");
+  EXPECT_STREQ(all[1].name, "dep");
+  std::string error;
+  EXPECT_NE(CreatePlanner("dep", &error), nullptr);
+}
+
+TEST(DepPlanner, NoObstacleGoesToTheGoal) {
+  Rig rig;
+  const PlannerOutput out = rig.Plan();
+  EXPECT_EQ(out.target, Vec2(5.0, 0.0));
+  EXPECT_TRUE(out.target_is_goal);
+  EXPECT_EQ(out.motion, Motion::kTrack);
+  EXPECT_EQ(rig.mode(), "goal");
+  EXPECT_TRUE(rig.diag().goal_visible);
+  ASSERT_EQ(rig.diag().candidates.size(), 1u);
+  EXPECT_NEAR(rig.diag().candidates[0].j_dist, 1.25, kTol);  // (5 + 0) / (2 * 2)
+}
+
+TEST(DepPlanner, WallAheadChoosesTheEvasionPointNearerTheGoal) {
+  // P_L = edge + 0.75 (-sin 45, cos 45) = (1 - 0.530330, 1 + 0.530330) = (0.469670, 1.530330)
+  // in the LiDAR frame, + mount (0.35, 0) = (0.819670, 1.530330); P_R = (0.819670, -1.530330).
+  // Goal (5, 0.5), axle at the origin:
+  //   P_L: J_dist = (|P_L| 1.736021 + |G - P_L| 4.305431) / 4 = 1.510363,
+  //        J_angle = atan2(1.530330, 0.819670) / pi = 1.079063 / pi = 0.343476,
+  //        J = 1.510363 + 0.5 * 0.343476 = 1.682101.
+  //   P_R: J_dist = (1.736021 + |G - P_R| 4.647300) / 4 = 1.595830, same J_angle: 1.767569.
+  Rig rig;
+  WallAhead(&rig);
+  rig.goal = Pose2{5.0, 0.5, 0.0};
+  const PlannerOutput out = rig.Plan();
+  const PlanDiagnostics& d = rig.diag();
+  EXPECT_FALSE(d.goal_visible);  // 4.68 > 1.0 and the wall crosses the corridor
+  ASSERT_EQ(d.evasion_left.size(), 1u);
+  ASSERT_EQ(d.evasion_right.size(), 1u);
+  EXPECT_NEAR(d.evasion_left[0].x(), 0.8196699141100894, kTol);
+  EXPECT_NEAR(d.evasion_left[0].y(), 1.5303300858899107, kTol);
+  EXPECT_NEAR(d.evasion_right[0].x(), 0.8196699141100894, kTol);
+  EXPECT_NEAR(d.evasion_right[0].y(), -1.5303300858899107, kTol);
+  ASSERT_EQ(d.candidates.size(), 2u);
+  EXPECT_NEAR(d.candidates[0].j_dist, 1.510363106991846, kTol);
+  EXPECT_NEAR(d.candidates[0].j_angle, 0.343476484460099, kTol);
+  EXPECT_NEAR(d.candidates[0].cost, 1.6821013492218955, kTol);
+  EXPECT_NEAR(d.candidates[1].cost, 1.7675685639951577, kTol);
+  EXPECT_EQ(out.target, d.evasion_left[0]);
+  EXPECT_FALSE(out.target_is_goal);
+  EXPECT_EQ(out.motion, Motion::kTrack);  // 61.8 deg off the heading, under pi/2
+  EXPECT_NEAR(d.chosen_direction, 1.0790632002606957, kTol);
+  EXPECT_EQ(rig.mode(), "evasion");
+}
+
+TEST(DepPlanner, MountOffsetMovesTheEvasionPoints) {
+  Rig rig;
+  WallAhead(&rig);
+  rig.Plan();
+  const Vec2 l35 = rig.diag().evasion_left[0];
+  // Mount at the axle: the LiDAR-frame points themselves, (0.469670, +-1.530330).
+  rig.robot.lidar_mount = Pose2{0.0, 0.0, 0.0};
+  rig.Plan();
+  EXPECT_NEAR(rig.diag().evasion_left[0].x(), 0.4696699141100894, kTol);
+  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 1.5303300858899107, kTol);
+  EXPECT_NEAR(l35.x() - rig.diag().evasion_left[0].x(), 0.35, kTol);
+  // Mount yawed by pi/2: LiDAR-frame (x, y) -> robot frame (0.35 - y, x):
+  // P_L = (0.35 - 1.530330, 0.469670) = (-1.180330, 0.469670),
+  // P_R = (0.35 + 1.530330, 0.469670) = (1.880330, 0.469670).
+  rig.robot.lidar_mount = Pose2{0.35, 0.0, kPi / 2.0};
+  rig.Plan();
+  EXPECT_NEAR(rig.diag().evasion_left[0].x(), -1.1803300858899108, kTol);
+  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 0.4696699141100899, kTol);
+  EXPECT_NEAR(rig.diag().evasion_right[0].x(), 1.8803300858899107, kTol);
+  EXPECT_NEAR(rig.diag().evasion_right[0].y(), 0.4696699141100899, kTol);
+}
+
+// Posts at range d: left post 30..35 deg, right post -35..-30 deg; front gap chord = d.
+void Posts(Rig* rig, double d) {
+  SetArc(&rig->scan, 30, 35, d);
+  SetArc(&rig->scan, -35, -30, d);
+}
+
+TEST(DepPlanner, GapJustWiderThanCMinLetsTheGoalThrough) {
+  // d = 1.51: front chord 1.51 >= 1.5, valid; both segments give points (2 pairs). The
+  // nearest post points (beams +-30) lie 1.51 sin 30 = 0.755 >= 0.75 off the axis: the
+  // corridor to the goal (5, 0) is free, the goal is a candidate with
+  // J = (5 + 0) / 4 + 0 = 1.25, below the front P_L's 1.251152 + 0.5 * 0.016503 = 1.259404.
+  Rig rig;
+  Posts(&rig, 1.51);
+  const PlannerOutput out = rig.Plan();
+  EXPECT_TRUE(rig.diag().goal_visible);
+  EXPECT_EQ(rig.diag().evasion_left.size(), 2u);
+  ASSERT_EQ(rig.diag().candidates.size(), 5u);  // goal + 2 x 2
+  EXPECT_TRUE(rig.diag().candidates[0].is_goal);
+  EXPECT_NEAR(rig.diag().candidates[0].cost, 1.25, kTol);
+  // Front pair: P_L beside i_L = 330, (2.032698, -0.105481) (see the steps test).
+  EXPECT_NEAR(rig.diag().evasion_left[1].x(), 2.0326983597145025, kTol);
+  EXPECT_NEAR(rig.diag().evasion_left[1].y(), -0.10548094716167095, kTol);
+  EXPECT_NEAR(rig.diag().candidates[3].cost, 1.2594037767374109, kTol);
+  EXPECT_TRUE(out.target_is_goal);
+  EXPECT_EQ(rig.mode(), "goal");
+}
+
+TEST(DepPlanner, GapJustNarrowerThanCMinSendsTheRobotRound) {
+  // d = 1.49: front chord 1.49 < 1.5, invalid; 1.49 sin 30 = 0.745 < 0.75 blocks the
+  // corridor and 4.65 > 1.49: goal hidden. Only the back segment 35 -> 325 is left:
+  // P_L = (1.49 cos35 - 0.75 sin35, 1.49 sin35 + 0.75 cos35) + (0.35, 0)
+  //     = (1.220526 - 0.430181 + 0.35, 0.854629 + 0.614364) = (1.140354, 1.468993).
+  Rig rig;
+  Posts(&rig, 1.49);
+  const PlannerOutput out = rig.Plan();
+  EXPECT_FALSE(rig.diag().goal_visible);
+  ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
+  EXPECT_NEAR(rig.diag().evasion_left[0].x(), 1.140354218727313, kTol);
+  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 1.4689929233798025, kTol);
+  EXPECT_NEAR(rig.diag().evasion_right[0].y(), -1.4689929233798025, kTol);
+  EXPECT_FALSE(out.target_is_goal);
+  EXPECT_EQ(rig.mode(), "evasion");
+  EXPECT_NEAR(std::abs(out.target.y()), 1.4689929233798025, kTol);
+}
+
+// Asymmetric wall x = 1, beams -56..45 deg, LiDAR at the axle. Edges: i_L = 45 at sqrt 2,
+// i_R = 304 (-56 deg) at 1 / cos 56 = 1.788292.
+//   P_L = (1 - 0.530330, 1 + 0.530330) = (0.469670, 1.530330), bearing 72.94 deg;
+//   P_R = (1 - 0.75 sin 56, -1.482561 - 0.75 cos 56) = (0.378222, -1.901956), -78.75 deg.
+// Goal (1.5, -4), robot heading 0:
+//   P_L: J_dist = (1.600781 + 5.625814) / 4 = 1.806568, J_angle = 0.405213
+//   P_R: J_dist = (1.939196 + 2.379114) / 4 = 1.079578, J_angle = 0.437516
+// The right way round is shorter, the left one is the smaller turn.
+Rig AsymmetricWall() {
+  Rig rig;
+  rig.robot.lidar_mount = Pose2{0.0, 0.0, 0.0};
+  SetWallX(&rig.scan, 1.0, -56, 45);
+  rig.goal = Pose2{1.5, -4.0, 0.0};
+  return rig;
+}
+
+TEST(DepPlanner, WithoutTheAngleTermTheShorterRouteWins) {
+  Rig rig = AsymmetricWall();
+  ASSERT_TRUE(rig.planner->Configure({{"w_angle", 0.0}}, nullptr));
+  const PlannerOutput out = rig.Plan();
+  ASSERT_EQ(rig.diag().candidates.size(), 2u);
+  EXPECT_NEAR(rig.diag().candidates[0].cost, 1.8065676138457873, kTol);  // 1 * J_dist
+  EXPECT_NEAR(rig.diag().candidates[1].cost, 1.0795775108669547, kTol);
+  EXPECT_EQ(out.target, rig.diag().evasion_right[0]);
+}
+
+TEST(DepPlanner, WithoutTheDistanceTermTheSmallerTurnWins) {
+  Rig rig = AsymmetricWall();
+  ASSERT_TRUE(rig.planner->Configure({{"w_dist", 0.0}}, nullptr));
+  const PlannerOutput out = rig.Plan();
+  EXPECT_NEAR(rig.diag().candidates[0].cost, 0.5 * 0.405213070720013, kTol);  // 0.5 J_angle
+  EXPECT_NEAR(rig.diag().candidates[1].cost, 0.5 * 0.43751620853105655, kTol);
+  EXPECT_EQ(out.target, rig.diag().evasion_left[0]);
+}
+
+TEST(DepPlanner, PaperWeightsFavourTheShorterRouteHere) {
+  // P_L: 1.806568 + 0.5 * 0.405213 = 2.009174; P_R: 1.079578 + 0.5 * 0.437516 = 1.298336.
+  Rig rig = AsymmetricWall();
+  const PlannerOutput out = rig.Plan();
+  EXPECT_NEAR(rig.diag().candidates[0].cost, 2.0091741492057937, kTol);
+  EXPECT_NEAR(rig.diag().candidates[1].cost, 1.298335615132483, kTol);
+  EXPECT_EQ(out.target, rig.diag().evasion_right[0]);
+}
+
+TEST(DepPlanner, GoalVisibleByNearnessAlone) {
+  // LiDAR at the axle; one point at 60 deg, 0.7 m: (0.35, 0.606218). Goal (0.5, 0):
+  // (a) 0.5 < 0.7; (b) along 0.35 in [0, 0.5], lateral 0.606 < 0.75: blocked.
+  Rig rig;
+  rig.robot.lidar_mount = Pose2{0.0, 0.0, 0.0};
+  rig.scan.ranges[60] = 0.7;
+  rig.goal = Pose2{0.5, 0.0, 0.0};
+  const PlannerOutput out = rig.Plan();
+  EXPECT_TRUE(rig.diag().goal_visible);
+  EXPECT_TRUE(out.target_is_goal);
+  EXPECT_EQ(out.target, Vec2(0.5, 0.0));
+}
+
+TEST(DepPlanner, GoalVisibleByFreeCorridorAlone) {
+  // Points (0, 1) and (0.5, 0.866): goal (3, 0) is further (3 > 1) but the corridor is free.
+  Rig rig;
+  rig.robot.lidar_mount = Pose2{0.0, 0.0, 0.0};
+  rig.scan.ranges[90] = 1.0;
+  rig.scan.ranges[60] = 1.0;
+  rig.goal = Pose2{3.0, 0.0, 0.0};
+  const PlannerOutput out = rig.Plan();
+  EXPECT_TRUE(rig.diag().goal_visible);
+  EXPECT_TRUE(rig.diag().candidates[0].is_goal);
+  EXPECT_GT(rig.diag().candidates.size(), 1u);  // the evasion points stay candidates
+  EXPECT_TRUE(out.target_is_goal);
+}
+
+TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
+  // LiDAR frame: side walls y = +-0.9 for x in [-3, 1], closed end x = 1. Within d_max the
+  // walls are seen from -153 to 153 deg (0.9 / sin 153 = 1.982420 <= 2, 154 deg: 2.053):
+  // one obstacle straddling beam 0, one segment 153 -> 207 deg, gamma 54 deg, chord
+  // 2 * 1.982420 * sin 27 = 1.8 >= 1.5: valid, behind. Goal (5, 0) beyond the closed end.
+  // P_L = (1.982420 cos153 - 0.75 sin153 + 0.35, 0.9 + 0.75 cos153) = (-1.756842, 0.231745).
+  Rig rig;
+  for (int i = 0; i < 360; ++i) {
+    const double a = Deg(i);
+    double best = std::numeric_limits<double>::infinity();
+    if (std::cos(a) > 1e-12 && std::abs(std::tan(a)) <= 0.9) best = 1.0 / std::cos(a);
+    if (std::abs(std::sin(a)) > 1e-12) {
+      const double t = 0.9 / std::abs(std::sin(a));
+      const double x = t * std::cos(a);
+      if (x >= -3.0 && x <= 1.0) best = std::min(best, t);
+    }
+    if (std::isfinite(best)) rig.scan.ranges[static_cast<std::size_t>(i)] = best;
+  }
+  const PlannerOutput out = rig.Plan();
+  EXPECT_FALSE(rig.diag().goal_visible);
+  ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
+  EXPECT_NEAR(rig.diag().evasion_left[0].x(), -1.7568423297592952, 1e-9);
+  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 0.23174510685872457, 1e-9);
+  EXPECT_NEAR(out.target.x(), -1.7568423297592952, 1e-9);
+  EXPECT_EQ(out.motion, Motion::kRotateInPlace);  // 172.5 deg off the heading
+  EXPECT_EQ(rig.mode(), "evasion");
+}
+
+TEST(DepPlanner, NoCandidateTurnsTowardTheWidestOpening) {
+  // Ring at 1 m with a 20 deg hole behind (beams 170..190 no return): edges 169 and 191,
+  // chord 2 sin 11 = 0.382 < 1.5: invalid; goal (5, 0) hidden by the ring. The opening's
+  // middle is 169 + 11 = 180 deg: target = LiDAR + 2 (cos pi, sin pi) = (-1.65, 0),
+  // bearing pi from the axle: turn on the spot.
+  Rig rig;
+  SetArc(&rig.scan, -169, 169, 1.0);
+  const PlannerOutput out = rig.Plan();
+  EXPECT_TRUE(rig.diag().candidates.empty());
+  EXPECT_EQ(rig.mode(), "turn-widest");
+  EXPECT_NEAR(out.target.x(), -1.65, kTol);
+  EXPECT_NEAR(out.target.y(), 0.0, kTol);
+  EXPECT_EQ(out.motion, Motion::kRotateInPlace);
+}
+
+TEST(DepPlanner, NoCandidateDrivesIntoTheOpeningOnceAligned) {
+  // Hole ahead (beams -10..10 free): middle 0 deg, target (0.35 + 2, 0), bearing 0 < 0.2.
+  Rig rig;
+  SetArc(&rig.scan, 11, 349, 1.0);
+  const PlannerOutput out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "turn-widest");
+  EXPECT_NEAR(out.target.x(), 2.35, kTol);
+  EXPECT_NEAR(out.target.y(), 0.0, kTol);
+  EXPECT_EQ(out.motion, Motion::kTrack);
+}
+
+TEST(DepPlanner, NoCandidateKeepsTheLastTargetWhileItIsFreeThenTurnsEnclosed) {
+  Rig rig;
+  WallAhead(&rig);
+  rig.goal = Pose2{5.0, 0.5, 0.0};
+  const Vec2 first = rig.Plan().target;  // P_L = (0.819670, 1.530330), as above
+  // Ring at 1.9 m: enclosed, goal hidden, no candidate. The corridor to P_L from the LiDAR
+  // is 1.600781 long; a ring point with along = 1.9 cos(phi) <= 1.600781 has phi >= 32.6 deg
+  // and lateral 1.9 sin(phi) >= 1.02 > 0.75: free, so P_L is kept.
+  rig.scan = EmptyScan(360);
+  SetArc(&rig.scan, 0, 359, 1.9);
+  PlannerOutput out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "keep-last");
+  EXPECT_EQ(out.target, first);
+  EXPECT_EQ(out.motion, Motion::kTrack);
+  // Ring at 1 m (beam 100 at 1.2 m): points within 48.6 deg of the corridor's axis lie
+  // inside it (sin(phi) < 0.75): blocked. No segment: turn toward the longest return,
+  // 100 deg: target (0.35 + 2 cos100, 2 sin100) = (0.002704, 1.969616).
+  SetArc(&rig.scan, 0, 359, 1.0);
+  rig.scan.ranges[100] = 1.2;
+  out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "enclosed");
+  EXPECT_NEAR(out.target.x(), 0.002703644666139371, kTol);
+  EXPECT_NEAR(out.target.y(), 1.969615506024416, kTol);
+  EXPECT_EQ(out.motion, Motion::kRotateInPlace);
+}
+
+TEST(DepPlanner, AtTheGoalTheGoalIsKept) {
+  // Goal 0.1 m ahead (< 0.15) with the wall in view: no evasion, the goal.
+  Rig rig;
+  WallAhead(&rig);
+  rig.goal = Pose2{0.1, 0.0, 0.0};
+  const PlannerOutput out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "goal-reached");
+  EXPECT_TRUE(out.target_is_goal);
+  EXPECT_EQ(out.motion, Motion::kTrack);
+  EXPECT_TRUE(rig.diag().evasion_left.empty());
+}
+
+// ---- Parameters ----
+
+TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
+  Rig rig;
+  const ParamMap p = rig.planner->Parameters();
+  EXPECT_EQ(p.size(), 8u);
+  EXPECT_EQ(p.at("d_max"), 2.0);
+  EXPECT_EQ(p.at("eps"), 0.35);
+  EXPECT_EQ(p.at("w_dist"), 1.0);
+  EXPECT_EQ(p.at("w_angle"), 0.5);
+  EXPECT_NEAR(p.at("delta_max"), Deg(3.0), 1e-15);
+  EXPECT_NEAR(p.at("rotate_in_place_angle"), kPi / 2.0, 1e-15);
+  EXPECT_EQ(p.at("goal_reached_radius"), 0.15);
+  EXPECT_EQ(p.at("fallback_align_angle"), 0.2);
+  EXPECT_TRUE(DepConfig{}.Validate(nullptr));
+}
+
+TEST(DepParams, UnknownNameIsRejectedWithASuggestion) {
+  Rig rig;
+  std::string error;
+  EXPECT_FALSE(rig.planner->Configure({{"w_angel", 0.3}}, &error));
+  EXPECT_NE(error.find("unknown parameter 'w_angel'"), std::string::npos) << error;
+  EXPECT_NE(error.find("did you mean 'w_angle'"), std::string::npos) << error;
+  EXPECT_EQ(rig.planner->Parameters().at("w_angle"), 0.5);
+}
+
+TEST(DepParams, InvalidValueIsRejectedAndThePlannerIsUnchanged) {
+  Rig rig;
+  WallAhead(&rig);
+  rig.goal = Pose2{5.0, 0.5, 0.0};
+  ASSERT_TRUE(rig.planner->Configure({{"eps", 0.2}}, nullptr));
+  const PlannerOutput before = rig.Plan();
+  const ParamMap params_before = rig.planner->Parameters();
+  std::string error;
+  EXPECT_FALSE(rig.planner->Configure({{"d_max", -1.0}}, &error));
+  EXPECT_NE(error.find("d_max must be a finite distance > 0 m (got -1)"), std::string::npos)
+      << error;
+  EXPECT_FALSE(rig.planner->Configure({{"eps", 0.3}, {"w_dist", 0.0}, {"w_angle", 0.0}},
+                                      &error));
+  EXPECT_NE(error.find("w_angle"), std::string::npos) << error;
+  EXPECT_FALSE(rig.planner->Configure({{"delta_max", 2.0}}, &error));
+  EXPECT_NE(error.find("[0, pi/2]"), std::string::npos) << error;
+  EXPECT_EQ(rig.planner->Parameters(), params_before);
+  EXPECT_EQ(rig.planner->Parameters().at("eps"), 0.2);
+  EXPECT_EQ(rig.Plan().target, before.target);
+}
+
+TEST(DepParams, EachFieldIsValidated) {
+  const struct {
+    const char* name;
+    double bad;
+  } cases[] = {{"d_max", 0.0},
+               {"eps", -0.1},
+               {"w_dist", -1.0},
+               {"w_angle", std::numeric_limits<double>::quiet_NaN()},
+               {"delta_max", -0.01},
+               {"rotate_in_place_angle", 0.0},
+               {"goal_reached_radius", -1.0},
+               {"fallback_align_angle", 4.0}};
+  for (const auto& c : cases) {
+    DepConfig cfg;
+    ParamMap p{{c.name, c.bad}};
+    ASSERT_TRUE(ApplyParams(DepParamBindings(&cfg), p, nullptr));
+    std::string error;
+    EXPECT_FALSE(cfg.Validate(&error)) << c.name;
+    EXPECT_EQ(error.rfind(c.name, 0), 0u) << error;  // the message starts with the field
+  }
+}
+
+// ---- State ----
+
+struct Trace {
+  std::vector<double> numbers;  // target, motion, chosen direction per cycle
+  std::vector<std::string> modes;
+};
+
+// Ring 1.95 (no candidate: its mode depends on what came before), wall (evasion), ring 1.95
+// again (keep-last), then a ring with a hole behind from another pose (turn-widest).
+Trace RunSequence(Rig* rig) {
+  Trace t;
+  auto cycle = [&](const Pose2& pose) {
+    rig->pose = pose;
+    const PlannerOutput o = rig->Plan();
+    t.numbers.insert(t.numbers.end(), {o.target.x(), o.target.y(),
+                                       static_cast<double>(o.motion),
+                                       rig->diag().chosen_direction});
+    t.modes.emplace_back(rig->diag().mode);
+  };
+  rig->scan = EmptyScan(360);
+  SetArc(&rig->scan, 0, 359, 1.95);
+  cycle(Pose2{});
+  rig->scan = EmptyScan(360);
+  WallAhead(rig);
+  cycle(Pose2{});
+  rig->scan = EmptyScan(360);
+  SetArc(&rig->scan, 0, 359, 1.95);
+  cycle(Pose2{});
+  rig->scan = EmptyScan(360);
+  SetArc(&rig->scan, -169, 169, 1.0);
+  cycle(Pose2{0.2, 0.1, 0.3});
+  return t;
+}
+
+TEST(DepState, ResetGivesIdenticalReruns) {
+  Rig rig;
+  rig.goal = Pose2{5.0, 0.5, 0.0};
+  const Trace first = RunSequence(&rig);
+  EXPECT_EQ(first.modes,
+            (std::vector<std::string>{"enclosed", "evasion", "keep-last", "turn-widest"}));
+  rig.planner->Reset();
+  const Trace second = RunSequence(&rig);
+  ASSERT_EQ(first.numbers.size(), second.numbers.size());
+  EXPECT_EQ(std::memcmp(first.numbers.data(), second.numbers.data(),
+                        first.numbers.size() * sizeof(double)),
+            0);
+  EXPECT_EQ(first.modes, second.modes);
+  // Without Reset the first ring cycle still remembers the hole cycle's target: LiDAR
+  // (0.2 + 0.35 cos0.3, 0.1 + 0.35 sin0.3) = (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))
+  // = (-1.376, -0.388), 1.769 m from the LiDAR at (0.35, 0); ring points with along <= 1.769
+  // have cos(phi) <= 0.907, lateral >= 1.95 * 0.421 = 0.82 > 0.75: free, so it is kept.
+  const Trace third = RunSequence(&rig);
+  EXPECT_EQ(third.modes[0], "keep-last");
+}
+
+TEST(DepState, DiagnosticsDoNotReallocateOnceWarm) {
+  Rig rig;
+  Posts(&rig, 1.51);
+  rig.Plan();
+  const Candidate* cand = rig.diag().candidates.data();
+  const Vec2* left = rig.diag().evasion_left.data();
+  for (double d : {1.49, 1.6, 1.51}) {
+    rig.scan = EmptyScan(360);
+    Posts(&rig, d);
+    rig.Plan();
+    EXPECT_EQ(rig.diag().candidates.data(), cand);
+    EXPECT_EQ(rig.diag().evasion_left.data(), left);
+  }
+}
+
+// ---- Degenerate input ----
+
+void ExpectFinite(Rig* rig, const char* what) {
+  const PlannerOutput out = rig->Plan();
+  EXPECT_TRUE(IsFinite(out.target)) << what;
+  EXPECT_TRUE(std::isfinite(rig->diag().chosen_direction)) << what;
+  for (const Candidate& c : rig->diag().candidates) {
+    EXPECT_TRUE(IsFinite(c.point) && std::isfinite(c.cost)) << what;
+  }
+  for (const Vec2& p : rig->diag().evasion_left) EXPECT_TRUE(IsFinite(p)) << what;
+  for (const Vec2& p : rig->diag().evasion_right) EXPECT_TRUE(IsFinite(p)) << what;
+  EXPECT_NE(std::string(rig->diag().mode), "") << what;
+}
+
+TEST(DepDegenerate, EveryScanGivesFiniteOutput) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Rig rig;
+  rig.scan = Scan{};
+  ExpectFinite(&rig, "empty scan");
+  EXPECT_EQ(rig.mode(), "goal");
+  for (const double v : {kNoReturn, 0.15, nan, inf, -1.0, 0.5, 2.0, 1e300}) {
+    rig.scan = EmptyScan(360);
+    rig.scan.ranges.assign(360, v);
+    ExpectFinite(&rig, "uniform scan");
+  }
+  for (const int n : {1, 2, 3, 7}) {
+    rig.scan = EmptyScan(n);
+    rig.scan.ranges.assign(static_cast<std::size_t>(n), 1.0);
+    ExpectFinite(&rig, "tiny scan");
+    rig.scan.ranges[0] = kNoReturn;
+    ExpectFinite(&rig, "tiny scan with a hole");
+  }
+  rig.scan = EmptyScan(360);
+  for (int i = 0; i < 360; i += 2) rig.scan.ranges[static_cast<std::size_t>(i)] = 0.5;
+  ExpectFinite(&rig, "every other beam");
+  rig.scan.angles.clear();  // angles are not read
+  ExpectFinite(&rig, "no angles");
+}
+
+TEST(DepDegenerate, GoalOnTheRobotOrTheLidar) {
+  Rig rig;
+  WallAhead(&rig);
+  rig.goal = Pose2{0.0, 0.0, 0.0};
+  ExpectFinite(&rig, "goal at the axle");
+  rig.goal = Pose2{0.35, 0.0, 0.0};  // on the LiDAR: corridor of length 0
+  ExpectFinite(&rig, "goal at the LiDAR");
+  EXPECT_TRUE(rig.diag().goal_visible);
+}
+
+TEST(DepDegenerate, BrokenPoseOrGeometryStopsAndSaysSo) {
+  Rig rig;
+  WallAhead(&rig);
+  rig.pose = Pose2{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+  PlannerOutput out = rig.Plan();
+  EXPECT_TRUE(IsFinite(out.target));
+  EXPECT_EQ(out.motion, Motion::kStop);
+  EXPECT_EQ(rig.mode(), "invalid-input");
+  rig.pose = Pose2{};
+  rig.robot.width = -1.0;
+  out = rig.Plan();
+  EXPECT_EQ(out.motion, Motion::kStop);
+  rig.robot = RobotGeometry{};
+  rig.pose = Pose2{0.0, 0.0, 1e9};  // a huge heading is still an angle
+  ExpectFinite(&rig, "huge heading");
+}
+
+}  // namespace
+}  // namespace depbench::planners
