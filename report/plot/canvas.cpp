@@ -1,0 +1,277 @@
+// Geometry pass of report/plot: triangles -> OSMesa (llvmpipe) -> box filter.
+#include "report/plot/internal/canvas.h"
+
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+
+namespace depbench::report::plot_internal {
+namespace {
+
+// One OSMesa context at a time in the process: Mesa's OSMesa front end keeps global state
+// (the state tracker and its screen), and contexts are current per thread; serialising the
+// short GL section is simpler than reasoning about that, and the text pass and PNG encoding,
+// which take most of the time, run outside the lock.
+std::mutex& GlMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Segments for a circle of `radius` px: chords at most about 1 px long (in final pixels,
+// so supersampled edges stay round), at least 16.
+int CircleSegments(double radius) {
+  const double n = std::ceil(2.0 * std::numbers::pi * radius / 1.0);
+  return static_cast<int>(std::clamp(n, 16.0, 256.0));
+}
+
+Vec2 Perp(const Vec2& d) { return Vec2(-d.y(), d.x()); }
+
+}  // namespace
+
+Scene::Scene(int width_px, int height_px, Rgb background)
+    : width_(width_px), height_(height_px), background_(background) {
+  batches_.push_back(Batch{});
+}
+
+Scene::Batch& Scene::Current() { return batches_.back(); }
+
+void Scene::SetClip(const PixelRect& rect) {
+  Batch b;
+  b.first = xy_.size() / 2;
+  b.clipped = true;
+  b.clip = rect;
+  batches_.push_back(b);
+}
+
+void Scene::ClearClip() {
+  Batch b;
+  b.first = xy_.size() / 2;
+  batches_.push_back(b);
+}
+
+void Scene::Vertex(const Vec2& p, Rgba c) {
+  xy_.push_back(p.x());
+  xy_.push_back(p.y());
+  rgba_.insert(rgba_.end(), {c.r, c.g, c.b, c.a});
+  ++Current().count;
+}
+
+void Scene::Triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba color) {
+  if (!planners::IsFinite(a) || !planners::IsFinite(b) || !planners::IsFinite(c)) return;
+  Vertex(a, color);
+  Vertex(b, color);
+  Vertex(c, color);
+}
+
+void Scene::Rect(double x0, double y0, double x1, double y1, Rgba color) {
+  Triangle({x0, y0}, {x1, y0}, {x1, y1}, color);
+  Triangle({x0, y0}, {x1, y1}, {x0, y1}, color);
+}
+
+void Scene::RectOutline(double x0, double y0, double x1, double y1, double w, Rgba color) {
+  const double h = 0.5 * w;
+  Rect(x0 - h, y0 - h, x1 + h, y0 + h, color);
+  Rect(x0 - h, y1 - h, x1 + h, y1 + h, color);
+  Rect(x0 - h, y0 + h, x0 + h, y1 - h, color);
+  Rect(x1 - h, y0 + h, x1 + h, y1 - h, color);
+}
+
+void Scene::ConvexPolygon(const std::vector<Vec2>& points, Rgba color) {
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    Triangle(points[0], points[i], points[i + 1], color);
+  }
+}
+
+void Scene::Disc(const Vec2& center, double radius, Rgba color) {
+  const int n = CircleSegments(radius);
+  Vec2 prev = center + Vec2(radius, 0.0);
+  for (int i = 1; i <= n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    const Vec2 p = center + radius * Vec2(std::cos(a), std::sin(a));
+    Triangle(center, prev, p, color);
+    prev = p;
+  }
+}
+
+void Scene::Ring(const Vec2& center, double radius, double w, Rgba color) {
+  const int n = CircleSegments(radius + 0.5 * w);
+  const double ri = std::max(0.0, radius - 0.5 * w), ro = radius + 0.5 * w;
+  for (int i = 0; i < n; ++i) {
+    const double a0 = 2.0 * std::numbers::pi * i / n, a1 = 2.0 * std::numbers::pi * (i + 1) / n;
+    const Vec2 u0(std::cos(a0), std::sin(a0)), u1(std::cos(a1), std::sin(a1));
+    Triangle(center + ri * u0, center + ro * u0, center + ro * u1, color);
+    Triangle(center + ri * u0, center + ro * u1, center + ri * u1, color);
+  }
+}
+
+void Scene::Segment(const Vec2& a, const Vec2& b, double w, Rgba color) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (!(len > 1e-9)) return;
+  const Vec2 n = Perp(d / len) * (0.5 * w);
+  Triangle(a + n, b + n, b - n, color);
+  Triangle(a + n, b - n, a - n, color);
+}
+
+void Scene::Polyline(const std::vector<Vec2>& points, double w, Rgba color, bool closed) {
+  const std::size_t n = points.size();
+  if (n < 2) return;
+  for (std::size_t i = 0; i + 1 < n; ++i) Segment(points[i], points[i + 1], w, color);
+  if (closed) Segment(points[n - 1], points[0], w, color);
+  const std::size_t first = closed ? 0 : 1, last = closed ? n : n - 1;
+  for (std::size_t i = first; i < last; ++i) Disc(points[i], 0.5 * w, color);
+}
+
+void Scene::ThinPolyline(const std::vector<Vec2>& points, double w, Rgba color, bool closed) {
+  const std::size_t n = points.size();
+  if (n < 2) return;
+  // Each edge is shortened by half the width at both ends and the corners are filled by
+  // one square per vertex, so no pixel is covered twice (translucent strokes stay even).
+  const double h = 0.5 * w;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!closed && i + 1 == n) break;
+    const Vec2 a = points[i], b = points[(i + 1) % n];
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len <= w) continue;
+    const Vec2 u = d / len;
+    Segment(a + h * u, b - h * u, w, color);
+  }
+  for (std::size_t i = 0; i < n; ++i) Rect(points[i].x() - h, points[i].y() - h,
+                                           points[i].x() + h, points[i].y() + h, color);
+}
+
+void Scene::DashedPolyline(const std::vector<Vec2>& points, double w, double on, double off,
+                           Rgba color) {
+  const double period = on + off;
+  double phase = 0.0;  // distance into the current period, [0, period)
+  std::vector<Vec2> dash;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec2 a = points[i], b = points[i + 1];
+    const double len = (b - a).norm();
+    if (!(len > 0.0) || !std::isfinite(len)) continue;
+    double s = 0.0;
+    while (s < len) {
+      const bool drawing = phase < on;
+      const double remaining = (drawing ? on : period) - phase;
+      if (drawing && dash.empty()) dash.push_back(a + (b - a) * (s / len));
+      if (len - s < remaining) {  // the segment ends inside this dash or gap
+        phase += len - s;
+        s = len;
+        if (drawing) dash.push_back(b);
+      } else {  // the dash or gap ends inside this segment
+        s += remaining;
+        if (drawing) {
+          dash.push_back(a + (b - a) * (s / len));
+          Polyline(dash, w, color);
+          dash.clear();
+        }
+        phase = drawing ? on : 0.0;
+      }
+    }
+  }
+  if (dash.size() >= 2) Polyline(dash, w, color);
+}
+
+void Scene::Arrow(const Vec2& tail, const Vec2& tip, double w, double head, Rgba color) {
+  const Vec2 d = tip - tail;
+  const double len = d.norm();
+  if (!(len > 1e-9)) return;
+  const Vec2 u = d / len;
+  const double hl = std::min(head, len);
+  Segment(tail, tip - 0.8 * hl * u, w, color);
+  const Vec2 base = tip - hl * u;
+  Triangle(tip, base + Perp(u) * (0.45 * hl), base - Perp(u) * (0.45 * hl), color);
+}
+
+bool Scene::Render(int ss, Image* out, std::string* error) const {
+  const int w = width_ * ss, h = height_ * ss;
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(w) * h * 4);
+  {
+    std::lock_guard<std::mutex> lock(GlMutex());
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    if (ctx == nullptr) {
+      *error = "plot: OSMesaCreateContextExt failed (no software OpenGL?)";
+      return false;
+    }
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+      OSMesaDestroyContext(ctx);
+      *error = "plot: OSMesaMakeCurrent failed for " + std::to_string(w) + " x " +
+               std::to_string(h) + " px (supersampled); lower width_px or supersample";
+      return false;
+    }
+    // Rows top first, so image row y is buffer row y.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_DITHER);  // dithering would add position-dependent noise to blends
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    std::vector<float> xy(xy_.size());
+    for (std::size_t i = 0; i < xy_.size(); ++i) xy[i] = static_cast<float>(xy_[i] * ss);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, xy.data());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
+    for (const Batch& b : batches_) {
+      if (b.count == 0) continue;
+      if (b.clipped) {
+        glEnable(GL_SCISSOR_TEST);
+        // GL's scissor origin is the bottom-left corner of the window.
+        glScissor(b.clip.left * ss, h - b.clip.bottom * ss, b.clip.width() * ss,
+                  b.clip.height() * ss);
+      } else {
+        glDisable(GL_SCISSOR_TEST);
+      }
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
+    }
+    glFinish();
+    const GLenum gl_error = glGetError();
+    OSMesaDestroyContext(ctx);
+    if (gl_error != GL_NO_ERROR) {
+      *error = "plot: OpenGL error " + std::to_string(gl_error);
+      return false;
+    }
+  }
+
+  // Box filter: the mean of ss x ss samples, rounded to nearest.
+  out->width = width_;
+  out->height = height_;
+  out->rgb.assign(static_cast<std::size_t>(width_) * height_ * 3, 0);
+  const unsigned n = static_cast<unsigned>(ss * ss);
+  std::vector<unsigned> row_sum(static_cast<std::size_t>(width_) * 3);
+  for (int y = 0; y < height_; ++y) {
+    std::fill(row_sum.begin(), row_sum.end(), 0u);
+    for (int sy = 0; sy < ss; ++sy) {
+      const std::uint8_t* src = buffer.data() + static_cast<std::size_t>(y * ss + sy) * w * 4;
+      for (int x = 0; x < width_; ++x) {
+        unsigned* acc = &row_sum[static_cast<std::size_t>(x) * 3];
+        for (int sx = 0; sx < ss; ++sx) {
+          const std::uint8_t* p = src + static_cast<std::size_t>(x * ss + sx) * 4;
+          acc[0] += p[0];
+          acc[1] += p[1];
+          acc[2] += p[2];
+        }
+      }
+    }
+    std::uint8_t* dst = out->rgb.data() + static_cast<std::size_t>(y) * width_ * 3;
+    for (std::size_t i = 0; i < row_sum.size(); ++i) {
+      dst[i] = static_cast<std::uint8_t>((row_sum[i] + n / 2) / n);
+    }
+  }
+  return DrawTexts(texts_, out, error);
+}
+
+}  // namespace depbench::report::plot_internal

@@ -1,0 +1,118 @@
+// Internal drawing layer of report/plot: a Scene collects triangles (in final-picture pixel
+// coordinates, y down) and text items; Render() rasterizes the triangles with OSMesa at
+// `supersample` times the size, box-filters them down and then draws the text with FreeType.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planners/geometry.h"
+#include "report/plot/plot.h"
+
+namespace depbench::report::plot_internal {
+
+using planners::Vec2;
+
+struct Rgba {
+  std::uint8_t r = 0;
+  std::uint8_t g = 0;
+  std::uint8_t b = 0;
+  std::uint8_t a = 255;
+};
+
+inline Rgba Opaque(Rgb c) { return {c.r, c.g, c.b, 255}; }
+inline Rgba WithAlpha(Rgb c, double alpha) {
+  return {c.r, c.g, c.b, static_cast<std::uint8_t>(alpha * 255.0 + 0.5)};
+}
+
+enum class HAlign { kLeft, kCenter, kRight };
+enum class VAlign { kBaseline, kMiddle, kTop, kBottom };  // middle: half the cap height
+
+struct TextItem {
+  std::string utf8;
+  Vec2 anchor = Vec2::Zero();  // final pixels
+  double size_px = 18.0;       // em size
+  Rgb color{0, 0, 0};
+  HAlign h = HAlign::kLeft;
+  VAlign v = VAlign::kBaseline;
+  bool vertical = false;  // rotated 90 degrees counter-clockwise (reads bottom to top)
+};
+
+/// An RGB picture, rows top to bottom.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3
+  Rgb At(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+};
+
+class Scene {
+ public:
+  Scene(int width_px, int height_px, Rgb background);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+  /// Triangles after this call are clipped to `rect` (final pixels); ClearClip() ends it.
+  void SetClip(const PixelRect& rect);
+  void ClearClip();
+
+  void Triangle(const Vec2& a, const Vec2& b, const Vec2& c, Rgba color);
+  void Rect(double x0, double y0, double x1, double y1, Rgba color);
+  void RectOutline(double x0, double y0, double x1, double y1, double width, Rgba color);
+  /// A convex polygon, either winding.
+  void ConvexPolygon(const std::vector<Vec2>& points, Rgba color);
+  void Disc(const Vec2& center, double radius, Rgba color);
+  void Ring(const Vec2& center, double radius, double width, Rgba color);
+  /// A straight stroke with flat ends.
+  void Segment(const Vec2& a, const Vec2& b, double width, Rgba color);
+  /// A polyline with round joins (opaque colours only: joins overlap) and flat ends.
+  void Polyline(const std::vector<Vec2>& points, double width, Rgba color, bool closed = false);
+  /// A polyline that is translucent-safe: mitre-free strips without join discs.
+  void ThinPolyline(const std::vector<Vec2>& points, double width, Rgba color, bool closed);
+  /// Dashes of `on` px every `on + off` px along the polyline, the pattern running on across
+  /// vertices.
+  void DashedPolyline(const std::vector<Vec2>& points, double width, double on, double off,
+                      Rgba color);
+  /// An arrow from `tail` to `tip` with a filled head of length `head` px.
+  void Arrow(const Vec2& tail, const Vec2& tip, double width, double head, Rgba color);
+
+  void Text(TextItem item) { texts_.push_back(std::move(item)); }
+
+  /// Rasterizes at `supersample` x the size, downsamples, draws the text.
+  bool Render(int supersample, Image* out, std::string* error) const;
+
+ private:
+  struct Batch {
+    std::size_t first = 0;  // vertex index
+    std::size_t count = 0;
+    bool clipped = false;
+    PixelRect clip;
+  };
+  void Vertex(const Vec2& p, Rgba c);
+  Batch& Current();
+
+  int width_;
+  int height_;
+  Rgb background_;
+  std::vector<double> xy_;  // final pixels, converted to the supersampled frame when drawn
+  std::vector<std::uint8_t> rgba_;
+  std::vector<Batch> batches_;
+  std::vector<TextItem> texts_;
+};
+
+/// Advance width in pixels of `utf8` at `size_px`, for layout. False when the font cannot be
+/// loaded.
+bool MeasureText(const std::string& utf8, double size_px, double* width_px, std::string* error);
+
+/// Draws `items` into `image` with the compiled-in font.
+bool DrawTexts(const std::vector<TextItem>& items, Image* image, std::string* error);
+
+/// PNG bytes of an RGB image: 8-bit RGB, no time or text chunks.
+bool EncodePng(const Image& image, std::vector<unsigned char>* png, std::string* error);
+
+}  // namespace depbench::report::plot_internal

@@ -1,0 +1,213 @@
+// Time-series picture: speeds, clearance and planner time of one run against time.
+#include <algorithm>
+#include <cmath>
+
+#include "report/plot/internal/canvas.h"
+#include "report/plot/internal/figure.h"
+#include "report/plot/plot.h"
+
+namespace depbench::report {
+namespace {
+
+using plot_internal::HAlign;
+using plot_internal::Opaque;
+using plot_internal::Px;
+using plot_internal::Scene;
+using plot_internal::VAlign;
+using plot_internal::WithAlpha;
+using planners::Vec2;
+
+constexpr double kTitleBand = 64.0;
+constexpr double kLeftMargin = 118.0;
+constexpr double kRightMargin = 40.0;
+constexpr double kBottomMargin = 84.0;
+constexpr double kGap = 26.0;
+// Auto panel height: 0.19 * width, so four panels and the margins make about a 1600 x 1400
+// picture, each panel about as tall as a third of a page column is wide.
+constexpr double kPanelAspect = 0.19;
+constexpr int kPanels = 4;
+
+struct Series {
+  std::vector<Vec2> points;  // (t s, value)
+  bool as_points = false;    // one dot per sample instead of a line
+};
+
+struct Range {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+// Data range with 6 % headroom, always including zero (speeds, clearance and times are read
+// against zero), and never empty.
+Range DataRange(const std::vector<Vec2>& pts, double extra) {
+  double lo = 0.0, hi = 0.0;
+  for (const Vec2& p : pts) {
+    if (!std::isfinite(p.y())) continue;
+    lo = std::min(lo, p.y());
+    hi = std::max(hi, p.y());
+  }
+  hi = std::max(hi, extra);
+  if (!(hi - lo > 1e-12)) hi = lo + 1.0;
+  const double pad = 0.06 * (hi - lo);
+  return {lo < 0.0 ? lo - pad : lo, hi > 0.0 ? hi + pad : hi};
+}
+
+}  // namespace
+
+bool ComputeTimeSeriesLayout(const PlotOptions& o, TimeSeriesLayout* layout,
+                             std::string* error) {
+  if (!o.Validate(error)) return false;
+  const double u = plot_internal::Unit(o);
+  const int title = Px(kTitleBand, u), left = Px(kLeftMargin, u), right = Px(kRightMargin, u);
+  const int bottom = Px(kBottomMargin, u), gap = Px(kGap, u);
+  int panel_h = Px(kPanelAspect * 1600.0, u);
+  if (o.height_px > 0) {
+    panel_h = (o.height_px - title - bottom - (kPanels - 1) * gap) / kPanels;
+    if (panel_h < 60) {
+      *error = "plot: height_px = " + std::to_string(o.height_px) + " leaves " +
+               std::to_string(panel_h) + " px per time-series panel; use 0 (auto) or more";
+      return false;
+    }
+  }
+  layout->width_px = o.width_px;
+  layout->height_px =
+      o.height_px > 0 ? o.height_px : title + kPanels * panel_h + (kPanels - 1) * gap + bottom;
+  layout->title = {0, 0, o.width_px, title};
+  layout->panels.clear();
+  for (int i = 0; i < kPanels; ++i) {
+    const int top = title + i * (panel_h + gap);
+    layout->panels.push_back({left, top, o.width_px - right, top + panel_h});
+  }
+  return true;
+}
+
+bool RenderTimeSeriesPng(const sim::RunRecord& run, const PlotOptions& o,
+                         std::vector<unsigned char>* png, std::string* error) {
+  TimeSeriesLayout layout;
+  if (!ComputeTimeSeriesLayout(o, &layout, error)) return false;
+  const double u = plot_internal::Unit(o);
+
+  double t_end = run.sim_time_s;
+  if (!run.trajectory.empty()) t_end = std::max(t_end, run.trajectory.back().t);
+  if (!run.cycles.empty()) t_end = std::max(t_end, run.cycles.back().t);
+  if (!(t_end > 0.0) || !std::isfinite(t_end)) t_end = 1.0;
+
+  Series v, w, clearance, planner;
+  for (const auto& s : run.trajectory) {
+    v.points.emplace_back(s.t, s.v);
+    w.points.emplace_back(s.t, s.omega);
+    clearance.points.emplace_back(s.t, s.clearance);
+  }
+  double max_us = 0.0;
+  for (const auto& c : run.cycles) {
+    if (std::isfinite(c.wall_us)) max_us = std::max(max_us, c.wall_us);
+  }
+  // Microseconds until a cycle takes a millisecond, then milliseconds.
+  const bool in_ms = max_us >= 1000.0;
+  for (const auto& c : run.cycles) {
+    planner.points.emplace_back(c.t, in_ms ? c.wall_us / 1000.0 : c.wall_us);
+  }
+  planner.as_points = true;
+
+  const std::string labels[kPanels] = {"linear speed [m/s]", "angular speed [rad/s]",
+                                       "clearance [m]",
+                                       in_ms ? "planner time [ms]" : "planner time [\u00b5s]"};
+  Series* series[kPanels] = {&v, &w, &clearance, &planner};
+
+  Scene scene(layout.width_px, layout.height_px, plot_colors::kBackground);
+  const double t_step = plot_internal::NiceStep(t_end, 10);
+  for (int i = 0; i < kPanels; ++i) {
+    const PixelRect& f = layout.panels[i];
+    const Range r = DataRange(series[i]->points, i == 2 ? run.danger_distance_m : 0.0);
+    auto to_px = [&](double t, double val) {
+      return Vec2(f.left + f.width() * (t / t_end),
+                  f.bottom - f.height() * ((val - r.lo) / (r.hi - r.lo)));
+    };
+    // Grid, ticks and labels.
+    const double v_step = plot_internal::NiceStep(r.hi - r.lo, 5);
+    for (double t = 0.0; t <= t_end + 1e-9 * t_end; t += t_step) {
+      const double x = to_px(t, 0.0).x();
+      scene.Segment({x, f.top + 0.0}, {x, f.bottom + 0.0}, 1.0 * u, Opaque(plot_internal::kGrid));
+      scene.Segment({x, f.bottom + 0.0}, {x, f.bottom + 7.0 * u}, 1.4 * u,
+                    Opaque(plot_internal::kFrame));
+      if (i == kPanels - 1) {
+        scene.Text({plot_internal::FormatTick(t, t_step), {x, f.bottom + 11.0 * u},
+                    plot_internal::kTickSize * u, plot_colors::kText, HAlign::kCenter,
+                    VAlign::kTop, false});
+      }
+    }
+    for (double val = std::ceil(r.lo / v_step) * v_step; val <= r.hi + 1e-9 * v_step;
+         val += v_step) {
+      const double y = to_px(0.0, val).y();
+      scene.Segment({f.left + 0.0, y}, {f.right + 0.0, y}, 1.0 * u,
+                    Opaque(std::fabs(val) < 1e-9 * v_step ? Rgb{150, 150, 150}
+                                                         : plot_internal::kGrid));
+      scene.Segment({f.left - 7.0 * u, y}, {f.left + 0.0, y}, 1.4 * u,
+                    Opaque(plot_internal::kFrame));
+      scene.Text({plot_internal::FormatTick(val, v_step), {f.left - 11.0 * u, y},
+                  plot_internal::kTickSize * u, plot_colors::kText, HAlign::kRight,
+                  VAlign::kMiddle, false});
+    }
+    scene.Text({labels[i], {f.left - 84.0 * u, 0.5 * (f.top + f.bottom)},
+                plot_internal::kLabelSize * u, plot_colors::kText, HAlign::kCenter,
+                VAlign::kBaseline, true});
+
+    scene.SetClip(f);
+    if (i == 2 && run.danger_distance_m > 0.0) {
+      // MRPB's danger zone: clearance at or below d_safe.
+      const double y = to_px(0.0, run.danger_distance_m).y();
+      scene.Rect(f.left, y, f.right, to_px(0.0, r.lo).y(), WithAlpha(plot_colors::kTruePath, 0.10));
+      scene.DashedPolyline({{f.left + 0.0, y}, {f.right + 0.0, y}}, 2.0 * u, 10.0 * u, 6.0 * u,
+                           Opaque(plot_colors::kTruePath));
+    }
+    std::vector<Vec2> px;
+    for (const Vec2& p : series[i]->points) {
+      if (std::isfinite(p.x()) && std::isfinite(p.y())) px.push_back(to_px(p.x(), p.y()));
+    }
+    if (series[i]->as_points) {
+      for (const Vec2& p : px) scene.Disc(p, 2.6 * u, WithAlpha(plot_colors::kOdometry, 0.8));
+    } else {
+      std::vector<Vec2> kept;
+      for (std::size_t k = 0; k < px.size(); ++k) {
+        if (kept.empty() || (px[k] - kept.back()).norm() >= 0.75 || k + 1 == px.size()) {
+          kept.push_back(px[k]);
+        }
+      }
+      scene.Polyline(kept, 2.6 * u, Opaque(plot_colors::kOdometry));
+    }
+    scene.ClearClip();
+    if (i == 2 && run.danger_distance_m > 0.0) {
+      scene.Text({plot_internal::Format("d_safe = %.2f m", run.danger_distance_m),
+                  {f.right - 10.0 * u, to_px(0.0, run.danger_distance_m).y() - 8.0 * u},
+                  plot_internal::kTickSize * u, plot_colors::kTruePath, HAlign::kRight,
+                  VAlign::kBaseline, false});
+    }
+    if (run.contacts.count > 0 && run.contacts.first_time >= 0.0) {
+      const double x = to_px(run.contacts.first_time, 0.0).x();
+      scene.Segment({x, f.top + 0.0}, {x, f.bottom + 0.0}, 2.0 * u, Opaque({0, 0, 0}));
+      if (i == 0) {
+        scene.Text({"first contact", {x + 6.0 * u, f.top + 6.0 * u}, plot_internal::kTickSize * u,
+                    plot_colors::kText, HAlign::kLeft, VAlign::kTop, false});
+      }
+    }
+    scene.RectOutline(f.left, f.top, f.right, f.bottom, 1.4 * u, Opaque(plot_internal::kFrame));
+  }
+  const PixelRect& last = layout.panels.back();
+  scene.Text({"time [s]", {0.5 * (last.left + last.right), last.bottom + 48.0 * u},
+              plot_internal::kLabelSize * u, plot_colors::kText, HAlign::kCenter, VAlign::kTop,
+              false});
+  const std::string title =
+      o.title ? *o.title
+              : run.scenario + "  \u00b7  " + run.planner + "  \u00b7  " +
+                    sim::ToString(run.outcome) + "  \u00b7  " +
+                    plot_internal::Format("%.1f s", run.sim_time_s) + "  \u00b7  per-cycle signals";
+  scene.Text({title, {0.5 * layout.width_px, layout.title.bottom - 20.0 * u},
+              plot_internal::kTitleSize * u, plot_colors::kText, HAlign::kCenter,
+              VAlign::kBaseline, false});
+
+  plot_internal::Image image;
+  if (!scene.Render(o.supersample, &image, error)) return false;
+  return plot_internal::EncodePng(image, png, error);
+}
+
+}  // namespace depbench::report

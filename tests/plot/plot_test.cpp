@@ -1,0 +1,544 @@
+// Pictures: decoded with libpng and checked pixel by pixel against the layout's mapping.
+#include <png.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "report/plot/plot.h"
+
+namespace depbench::report {
+namespace {
+
+using planners::Pose2;
+using planners::Vec2;
+
+struct Decoded {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+  Rgb At(int x, int y) const {
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+  Rgb At(const Vec2& p) const {
+    return At(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+  }
+};
+
+Decoded Decode(const std::vector<unsigned char>& png) {
+  png_image img{};
+  img.version = PNG_IMAGE_VERSION;
+  Decoded d;
+  if (!png_image_begin_read_from_memory(&img, png.data(), png.size())) {
+    ADD_FAILURE() << "not a PNG: " << img.message;
+    return d;
+  }
+  img.format = PNG_FORMAT_RGB;
+  d.width = static_cast<int>(img.width);
+  d.height = static_cast<int>(img.height);
+  d.rgb.resize(PNG_IMAGE_SIZE(img));
+  if (!png_image_finish_read(&img, nullptr, d.rgb.data(), 0, nullptr)) {
+    ADD_FAILURE() << "PNG decode failed: " << img.message;
+  }
+  return d;
+}
+
+// Writes the picture to $DEPBENCH_PLOT_SAMPLES/<name>.png when that variable is set, for
+// looking at them.
+void MaybeSave(const std::string& name, const std::vector<unsigned char>& png) {
+  const char* dir = std::getenv("DEPBENCH_PLOT_SAMPLES");
+  if (dir == nullptr) return;
+  std::string error;
+  EXPECT_TRUE(WritePngFile(std::string(dir) + "/" + name + ".png", png, &error)) << error;
+}
+
+std::size_t DistinctColours(const Decoded& d) {
+  std::set<std::uint32_t> c;
+  for (std::size_t i = 0; i + 2 < d.rgb.size(); i += 3) {
+    c.insert((std::uint32_t{d.rgb[i]} << 16) | (std::uint32_t{d.rgb[i + 1]} << 8) | d.rgb[i + 2]);
+  }
+  return c.size();
+}
+
+// A 10 x 5 m room with one box; the robot drives straight along y = 2.5 from x = 1 to x = 9.
+sim::Scenario StraightScenario() {
+  sim::Scenario s;
+  s.name = "straight";
+  s.world.bounds = std::make_pair(Vec2(0.0, 0.0), Vec2(10.0, 5.0));
+  sim::Box box;
+  box.center = Vec2(5.0, 4.2);
+  box.size = Vec2(1.0, 0.6);
+  s.world.obstacles.push_back(box);
+  s.start = {1.0, 2.5, 0.0};
+  s.goal = {9.0, 2.5, 0.0};
+  return s;
+}
+
+sim::RunRecord StraightRun(double y, const std::string& planner) {
+  sim::RunRecord r;
+  r.scenario = "straight";
+  r.planner = planner;
+  r.seed = 7;
+  r.outcome = sim::Outcome::kSuccess;
+  r.sim_time_s = 32.0;
+  r.danger_distance_m = 0.1;
+  for (int i = 0; i <= 1600; ++i) {  // 50 Hz, 0.25 m/s
+    sim::TrajectorySample s;
+    s.t = i * 0.02;
+    s.truth = {1.0 + 0.25 * s.t, y, 0.0};
+    s.odom = s.truth;
+    s.v = 0.25;
+    s.omega = 0.0;
+    s.clearance = 1.0;
+    r.trajectory.push_back(s);
+  }
+  return r;
+}
+
+// A run through a cluttered room with every layer populated: odometry drift, evasion points,
+// targets, a contact.
+sim::Scenario ClutterScenario() {
+  sim::Scenario s;
+  s.name = "clutter";
+  s.world.bounds = std::make_pair(Vec2(-2.0, -1.5), Vec2(10.0, 8.0));
+  sim::Wall u_wall;  // a U open to +y around the start, as in the paper's Sec. 4.1
+  u_wall.points = {Vec2(-1.2, 1.6), Vec2(-1.2, -0.9), Vec2(1.4, -0.9), Vec2(1.4, 1.6)};
+  u_wall.thickness = 0.12;
+  s.world.obstacles.push_back(u_wall);
+  sim::Wall long_wall;
+  long_wall.points = {Vec2(3.0, -1.5), Vec2(3.0, 4.0)};
+  long_wall.thickness = 0.2;
+  s.world.obstacles.push_back(long_wall);
+  sim::Box b;
+  b.center = Vec2(6.0, 5.5);
+  b.size = Vec2(1.2, 0.8);
+  b.angle = 0.4;
+  s.world.obstacles.push_back(b);
+  sim::Circle c;
+  c.center = Vec2(1.5, 5.0);
+  c.radius = 0.5;
+  s.world.obstacles.push_back(c);
+  sim::Polygon p;
+  p.points = {Vec2(7.5, 1.0), Vec2(9.0, 1.5), Vec2(8.6, 3.0), Vec2(7.2, 2.4)};
+  s.world.obstacles.push_back(p);
+  s.start = {0.0, 0.0, std::numbers::pi / 2};
+  s.goal = {8.5, 6.5, 0.0};
+  return s;
+}
+
+sim::RunRecord ClutterRun() {
+  sim::RunRecord r;
+  r.scenario = "clutter";
+  r.planner = "dep";
+  r.seed = 3;
+  r.outcome = sim::Outcome::kCollision;
+  r.message = "contact";
+  r.danger_distance_m = 0.1;
+  // Path: up out of the U, over the long wall's end, then across to the goal; a smooth
+  // curve through waypoints (Catmull-Rom), 0.25 m/s.
+  const std::vector<Vec2> wp = {Vec2(0, 0),   Vec2(0, 0),   Vec2(0.1, 2.5), Vec2(2.0, 4.4),
+                                Vec2(4.0, 4.6), Vec2(5.0, 3.5), Vec2(7.0, 4.2), Vec2(8.5, 6.5),
+                                Vec2(8.5, 6.5)};
+  std::vector<Vec2> dense;
+  for (std::size_t k = 1; k + 2 < wp.size(); ++k) {
+    for (int j = 0; j < 200; ++j) {
+      const double t = j / 200.0, t2 = t * t, t3 = t2 * t;
+      dense.push_back(0.5 * ((2.0 * wp[k]) + (-wp[k - 1] + wp[k + 1]) * t +
+                             (2.0 * wp[k - 1] - 5.0 * wp[k] + 4.0 * wp[k + 1] - wp[k + 2]) * t2 +
+                             (-wp[k - 1] + 3.0 * wp[k] - 3.0 * wp[k + 1] + wp[k + 2]) * t3));
+    }
+  }
+  dense.push_back(wp.back());
+  double t = 0.0, arc = 0.0, next_sample = 0.0;
+  Pose2 odom{0.0, 0.0, std::numbers::pi / 2};
+  Pose2 prev_truth = odom;
+  for (std::size_t i = 0; i + 1 < dense.size(); ++i) {
+    const Vec2 d = dense[i + 1] - dense[i];
+    const double len = d.norm();
+    if (len < 1e-9) continue;
+    arc += len;
+    const double tt = arc / 0.25;
+    if (tt < next_sample) continue;
+    t = tt;
+    next_sample = t + 0.02;
+    sim::TrajectorySample s;
+    s.t = t;
+    s.truth = {dense[i + 1].x(), dense[i + 1].y(), std::atan2(d.y(), d.x())};
+    // Odometry: the true motion with a 2 % heading-rate bias, integrated.
+    const Vec2 step = s.truth.position() - prev_truth.position();
+    const double dth = planners::WrapAngle(s.truth.theta - prev_truth.theta);
+    odom.theta += dth * 1.02 + 0.0004;
+    odom.x += step.norm() * std::cos(odom.theta);
+    odom.y += step.norm() * std::sin(odom.theta);
+    s.odom = odom;
+    s.v = 0.25;
+    s.omega = dth / 0.02;
+    s.clearance = std::max(0.0, 0.8 + 0.6 * std::sin(0.2 * t));
+    if (std::fabs(s.truth.x - 5.0) < 0.02 && s.truth.y < 4.0) s.clearance = 0.0;
+    prev_truth = s.truth;
+    r.trajectory.push_back(s);
+  }
+  r.sim_time_s = t;
+  for (double tc = 0.0; tc < t; tc += 1.0 / 5.5) {
+    sim::PlanCycle c;
+    c.t = tc;
+    // Nearest logged sample.
+    std::size_t k = 0;
+    while (k + 1 < r.trajectory.size() && r.trajectory[k + 1].t <= tc) ++k;
+    const sim::TrajectorySample& s = r.trajectory[k];
+    c.odom = s.odom;
+    const Vec2 ahead(std::cos(s.odom.theta), std::sin(s.odom.theta));
+    const Vec2 left(-ahead.y(), ahead.x());
+    c.output.target = s.odom.position() + 1.5 * ahead + 0.2 * std::sin(tc) * left;
+    c.diagnostics.evasion_left.push_back(s.odom.position() + 2.0 * ahead + 0.9 * left);
+    c.diagnostics.evasion_right.push_back(s.odom.position() + 2.0 * ahead - 0.9 * left);
+    c.wall_us = 180.0 + 40.0 * std::sin(tc * 3.0) + (static_cast<int>(tc * 5.5) % 17 == 0 ? 600 : 0);
+    r.cycles.push_back(c);
+  }
+  r.contacts.count = 1;
+  r.contacts.first_time = 20.0;
+  r.contacts.first_point = Vec2(5.0, 3.6);
+  return r;
+}
+
+TEST(PlotOptions, ValidateNamesTheField) {
+  std::string error;
+  PlotOptions o;
+  EXPECT_TRUE(o.Validate(&error)) << error;
+  EXPECT_GE(o.width_px, 1200);
+  o.width_px = 799;
+  EXPECT_FALSE(o.Validate(&error));
+  EXPECT_NE(error.find("width_px = 799"), std::string::npos) << error;
+  o = PlotOptions{};
+  o.supersample = 0;
+  EXPECT_FALSE(o.Validate(&error));
+  EXPECT_NE(error.find("supersample"), std::string::npos) << error;
+  o = PlotOptions{};
+  o.footprint_every_s = -1.0;
+  EXPECT_FALSE(o.Validate(&error));
+  EXPECT_NE(error.find("footprint_every_s"), std::string::npos) << error;
+  o = PlotOptions{};
+  o.height_px = 100;
+  EXPECT_FALSE(o.Validate(&error));
+  EXPECT_NE(error.find("height_px = 100"), std::string::npos) << error;
+}
+
+TEST(PlotLayout, MappingFromTheWorldBounds) {
+  PictureLayout l;
+  std::string error;
+  ASSERT_TRUE(ComputeMapLayout(StraightScenario(), 1, PlotOptions{}, &l, &error)) << error;
+  // Bounds 10 x 5 m plus a margin of max(0.2, 0.03 * 10) = 0.3 m each side: 10.6 x 5.6 m.
+  // Map width = 1600 - 330 (legend) - 96 (left margin) = 1174 px, so 1174 / 10.6 px/m.
+  EXPECT_NEAR(l.panels.at(0).mapping.px_per_m, 1174.0 / 10.6, 1e-9);
+  // Map height round(5.6 * 110.755) = 620 px; title 64 + 620 + bottom 84 = 768, above the
+  // legend column's minimum 64 + 580 = 644.
+  EXPECT_EQ(l.height_px, 768);
+  EXPECT_EQ(l.width_px, 1600);
+  const WorldToPixel& m = l.panels[0].mapping;
+  const Vec2 corner = m.ToPixel(Vec2(-0.3, 5.3));  // top-left of the padded world
+  EXPECT_NEAR(corner.x(), l.panels[0].frame.left, 1e-9);
+  EXPECT_NEAR(corner.y(), l.panels[0].frame.top, 1e-9);
+  const Vec2 back = m.ToWorld(m.ToPixel(Vec2(3.25, -1.5)));
+  EXPECT_NEAR(back.x(), 3.25, 1e-12);
+  EXPECT_NEAR(back.y(), -1.5, 1e-12);
+}
+
+TEST(PlotLayout, DegenerateWorldIsRefused) {
+  sim::Scenario s = StraightScenario();
+  s.world.bounds = std::make_pair(Vec2(0.0, 0.0), Vec2(0.0, 5.0));
+  PictureLayout l;
+  std::string error;
+  EXPECT_FALSE(ComputeMapLayout(s, 1, PlotOptions{}, &l, &error));
+  EXPECT_NE(error.find("world bounds"), std::string::npos) << error;
+}
+
+TEST(TrajectoryPng, MarkersAndPathSitWhereTheMappingSays) {
+  const sim::Scenario s = StraightScenario();
+  const sim::RunRecord r = StraightRun(2.5, "direct");
+  PlotOptions o;
+  o.footprint_every_s = 0.0;
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &png, &error)) << error;
+  MaybeSave("straight", png);
+  const Decoded d = Decode(png);
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 1, o, &l, &error)) << error;
+  ASSERT_EQ(d.width, l.width_px);
+  ASSERT_EQ(d.height, l.height_px);
+  const WorldToPixel& m = l.panels[0].mapping;
+  EXPECT_EQ(d.At(m.ToPixel(s.start.position())), plot_colors::kStart);
+  EXPECT_EQ(d.At(m.ToPixel(s.goal.position())), plot_colors::kGoal);
+  for (double x = 2.0; x <= 8.0; x += 0.25) {
+    EXPECT_EQ(d.At(m.ToPixel(Vec2(x, 2.5))), plot_colors::kTruePath) << "x = " << x;
+    // 0.2 m (22 px) off the path is free space (grid lines are at whole metres).
+    const Rgb off = d.At(m.ToPixel(Vec2(x + 0.1, 2.3)));
+    EXPECT_NE(off, plot_colors::kTruePath) << "x = " << x;
+  }
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(5.1, 4.1))), plot_colors::kObstacle);
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(3.5, 1.5))), plot_colors::kBackground);
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(-0.15, 1.5))), plot_colors::kOutside);
+  EXPECT_GT(DistinctColours(d), 100u);
+}
+
+TEST(TrajectoryPng, EvasionPointsAndTargetsInTheirColours) {
+  const sim::Scenario s = StraightScenario();
+  sim::RunRecord r = StraightRun(2.5, "dep");
+  sim::PlanCycle c;
+  c.t = 0.0;
+  c.odom = r.trajectory[0].odom;
+  c.output.target = Vec2(3.0, 1.0);
+  c.diagnostics.evasion_left.push_back(Vec2(4.3, 3.4));  // off the metre grid lines
+  c.diagnostics.evasion_right.push_back(Vec2(6.5, 1.2));
+  r.cycles.push_back(c);
+  PlotOptions o;
+  o.footprint_every_s = 0.0;
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &png, &error)) << error;
+  const Decoded d = Decode(png);
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 1, o, &l, &error));
+  const WorldToPixel& m = l.panels[0].mapping;
+  // Evasion points are 75 % opaque over white: 0.75 * c + 0.25 * 255, e.g. green
+  // (0, 158, 115) -> (64, 182, 150). Blending in 8 bits may round by one.
+  auto blended = [](Rgb k) {
+    return Rgb{static_cast<std::uint8_t>(0.75 * k.r + 63.75 + 0.5),
+               static_cast<std::uint8_t>(0.75 * k.g + 63.75 + 0.5),
+               static_cast<std::uint8_t>(0.75 * k.b + 63.75 + 0.5)};
+  };
+  auto near = [](Rgb a, Rgb b) {
+    return std::abs(a.r - b.r) <= 2 && std::abs(a.g - b.g) <= 2 && std::abs(a.b - b.b) <= 2;
+  };
+  const Rgb left = d.At(m.ToPixel(Vec2(4.3, 3.4)));
+  const Rgb right = d.At(m.ToPixel(Vec2(6.5, 1.2)));
+  EXPECT_TRUE(near(left, blended(plot_colors::kEvasionLeft)))
+      << int(left.r) << "," << int(left.g) << "," << int(left.b);
+  EXPECT_TRUE(near(right, blended(plot_colors::kEvasionRight)))
+      << int(right.r) << "," << int(right.g) << "," << int(right.b);
+  // The only target, chosen at t = 0, is the first viridis colour.
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(3.0, 1.0))), Viridis(0.0));
+}
+
+TEST(TrajectoryPng, PlannerPointsFollowTheTruePose) {
+  // Odometry believes the robot is 1 m further in +x than it is; a target 1 m ahead in the
+  // odometry frame is drawn 1 m ahead of the true pose, or at its odometry coordinates.
+  const sim::Scenario s = StraightScenario();
+  sim::RunRecord r = StraightRun(2.5, "dep");
+  for (auto& t : r.trajectory) t.odom.x += 1.0;
+  sim::PlanCycle c;
+  c.t = 4.0;  // truth (2.0, 2.5), odometry (3.0, 2.5)
+  c.odom = {3.0, 2.5, 0.0};
+  c.output.target = Vec2(4.0, 3.5);
+  r.cycles.push_back(c);
+  PlotOptions o;
+  o.footprint_every_s = 0.0;
+  o.show_odometry = false;
+  std::string error;
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 1, o, &l, &error));
+  const WorldToPixel& m = l.panels[0].mapping;
+  const Rgb first = Viridis(4.0 / 32.0);
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &png, &error)) << error;
+  Decoded d = Decode(png);
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(3.0, 3.5))), first);  // truth (2, 2.5) + (1, 1)
+  EXPECT_NE(d.At(m.ToPixel(Vec2(4.0, 3.5))), first);
+  o.planner_points_at_true_pose = false;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &png, &error)) << error;
+  d = Decode(png);
+  EXPECT_EQ(d.At(m.ToPixel(Vec2(4.0, 3.5))), first);
+  EXPECT_NE(d.At(m.ToPixel(Vec2(3.0, 3.5))), first);
+}
+
+bool IsDark(Rgb c) { return c.r < 96 && c.g < 96 && c.b < 96; }
+
+TEST(TrajectoryPng, TitleTextOnlyInTheTitleBand) {
+  const sim::Scenario s = StraightScenario();
+  const sim::RunRecord r = StraightRun(2.5, "dep");
+  PlotOptions o;
+  std::string error;
+  std::vector<unsigned char> titled, untitled;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &titled, &error)) << error;
+  o.title = "";
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &untitled, &error)) << error;
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 1, o, &l, &error));
+  const Decoded a = Decode(titled), b = Decode(untitled);
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  int dark_a = 0, dark_b = 0;
+  for (int y = l.title.top; y < l.title.bottom; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      dark_a += IsDark(a.At(x, y));
+      dark_b += IsDark(b.At(x, y));
+    }
+  }
+  // A 30 px title line of ~50 characters covers well over a thousand dark pixels.
+  EXPECT_GT(dark_a, 1000);
+  EXPECT_EQ(dark_b, 0);
+  // Everything below the band is the same picture.
+  const std::size_t band = static_cast<std::size_t>(l.title.bottom) * a.width * 3;
+  EXPECT_TRUE(std::equal(a.rgb.begin() + band, a.rgb.end(), b.rgb.begin() + band));
+}
+
+TEST(TrajectoryPng, SameInputSameBytesAlsoFromThreads) {
+  const sim::Scenario s = ClutterScenario();
+  const sim::RunRecord r = ClutterRun();
+  PlotOptions o;
+  std::string error;
+  std::vector<unsigned char> first, second;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &first, &error)) << error;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, o, &second, &error)) << error;
+  MaybeSave("clutter", first);
+  EXPECT_EQ(first, second);
+  std::vector<std::vector<unsigned char>> out(3);
+  std::vector<std::thread> threads;
+  std::vector<int> ok(3, 0);
+  for (int i = 0; i < 3; ++i) {
+    threads.emplace_back([&, i] {
+      std::string e;
+      ok[i] = RenderTrajectoryPng(s, r, o, &out[i], &e) ? 1 : 0;
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(ok[i], 1);
+    EXPECT_EQ(out[i], first) << "thread " << i;
+  }
+  const Decoded d = Decode(first);
+  EXPECT_GT(DistinctColours(d), 500u);
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 1, o, &l, &error));
+  const WorldToPixel& m = l.panels[0].mapping;
+  // Collision marker: yellow disc with a black cross; 7 px right of its centre is yellow.
+  EXPECT_EQ(d.At(m.ToPixel(r.contacts.first_point) + Vec2(0.0, 7.0)), plot_colors::kCollision);
+}
+
+TEST(TrajectoryPng, AskedHeightIsKept) {
+  PlotOptions o;
+  o.width_px = 1200;
+  o.height_px = 900;
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderTrajectoryPng(ClutterScenario(), ClutterRun(), o, &png, &error)) << error;
+  const Decoded d = Decode(png);
+  EXPECT_EQ(d.width, 1200);
+  EXPECT_EQ(d.height, 900);
+  MaybeSave("clutter_1200x900", png);
+}
+
+TEST(ComparisonPng, OnePanelPerRunAtOneScale) {
+  const sim::Scenario s = StraightScenario();
+  const sim::RunRecord a = StraightRun(1.5, "dep"), b = StraightRun(2.5, "vph"),
+                       c = StraightRun(3.5, "direct");
+  PlotOptions o;
+  o.footprint_every_s = 0.0;
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderComparisonPng(s, {&a, &b, &c}, o, &png, &error)) << error;
+  MaybeSave("comparison", png);
+  PictureLayout l;
+  ASSERT_TRUE(ComputeMapLayout(s, 3, o, &l, &error));
+  ASSERT_EQ(l.panels.size(), 3u);
+  const Decoded d = Decode(png);
+  ASSERT_EQ(d.width, l.width_px);
+  ASSERT_EQ(d.height, l.height_px);
+  const double ys[3] = {1.5, 2.5, 3.5};
+  for (int i = 0; i < 3; ++i) {
+    const MapPanelLayout& p = l.panels[i];
+    EXPECT_EQ(p.mapping.px_per_m, l.panels[0].mapping.px_per_m);
+    if (i > 0) {
+      EXPECT_GT(p.frame.left, l.panels[i - 1].frame.right);  // side by side
+    }
+    for (int j = 0; j < 3; ++j) {
+      const Rgb px = d.At(p.mapping.ToPixel(Vec2(6.5, ys[j])));
+      if (i == j) {
+        EXPECT_EQ(px, plot_colors::kTruePath) << "panel " << i;
+      } else {
+        EXPECT_NE(px, plot_colors::kTruePath) << "panel " << i << " path " << j;
+      }
+    }
+    // Each panel has its own title line with dark text.
+    int dark = 0;
+    for (int y = p.title.top; y < p.title.bottom; ++y) {
+      for (int x = p.title.left; x < p.title.right; ++x) dark += IsDark(d.At(x, y));
+    }
+    EXPECT_GT(dark, 200) << "panel " << i;
+  }
+  std::vector<unsigned char> none;
+  EXPECT_FALSE(RenderComparisonPng(s, {}, o, &none, &error));
+  EXPECT_FALSE(RenderComparisonPng(s, {&a, nullptr}, o, &none, &error));
+}
+
+TEST(TimeSeriesPng, SizeAndLinesWhereTheSignalsAre) {
+  sim::RunRecord r = StraightRun(2.5, "dep");
+  // Angular speed ramps from 0 to 0.32 rad/s so its line rises left to right.
+  for (auto& s : r.trajectory) s.omega = 0.01 * s.t;
+  for (int i = 0; i < 160; ++i) {
+    sim::PlanCycle c;
+    c.t = i * 0.2;
+    c.wall_us = 200.0 + i;
+    r.cycles.push_back(c);
+  }
+  PlotOptions o;
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderTimeSeriesPng(r, o, &png, &error)) << error;
+  MaybeSave("time_series_straight", png);
+  TimeSeriesLayout l;
+  ASSERT_TRUE(ComputeTimeSeriesLayout(o, &l, &error));
+  ASSERT_EQ(l.panels.size(), 4u);
+  const Decoded d = Decode(png);
+  ASSERT_EQ(d.width, 1600);
+  ASSERT_EQ(d.height, l.height_px);
+  // Rows of the line colour in a column of a panel (the frame is excluded).
+  auto line_rows = [&](const PixelRect& p, int x) {
+    std::vector<int> rows;
+    for (int y = p.top + 3; y < p.bottom - 3; ++y) {
+      if (d.At(x, y) == plot_colors::kOdometry) rows.push_back(y);
+    }
+    return rows;
+  };
+  const PixelRect& pv = l.panels[0];
+  const auto v1 = line_rows(pv, pv.left + pv.width() / 4), v2 = line_rows(pv, pv.left + pv.width() * 3 / 4);
+  ASSERT_FALSE(v1.empty());
+  EXPECT_EQ(v1, v2);  // constant speed: a flat line
+  EXPECT_LE(v1.size(), 4u);
+  const PixelRect& pw = l.panels[1];
+  const auto w1 = line_rows(pw, pw.left + pw.width() / 4), w2 = line_rows(pw, pw.left + pw.width() * 3 / 4);
+  ASSERT_FALSE(w1.empty());
+  ASSERT_FALSE(w2.empty());
+  EXPECT_GT(w1.front(), w2.front());  // rising: higher up (smaller y) on the right
+  EXPECT_GT(DistinctColours(d), 50u);
+  std::vector<unsigned char> again;
+  ASSERT_TRUE(RenderTimeSeriesPng(r, o, &again, &error));
+  EXPECT_EQ(png, again);
+}
+
+TEST(TimeSeriesPng, ClutterRunSample) {
+  std::vector<unsigned char> png;
+  std::string error;
+  PlotOptions o;
+  ASSERT_TRUE(RenderTimeSeriesPng(ClutterRun(), o, &png, &error)) << error;
+  MaybeSave("time_series_clutter", png);
+  const Decoded d = Decode(png);
+  TimeSeriesLayout l;
+  ASSERT_TRUE(ComputeTimeSeriesLayout(o, &l, &error));
+  EXPECT_EQ(d.height, l.height_px);
+  // The first-contact line at t = 20 s is black through every panel.
+  const double t_end = ClutterRun().sim_time_s;
+  for (const PixelRect& p : l.panels) {
+    const int x = static_cast<int>(p.left + p.width() * (20.0 / t_end));
+    EXPECT_EQ(d.At(x, p.top + p.height() / 2 + 1), (Rgb{0, 0, 0}));
+  }
+}
+
+}  // namespace
+}  // namespace depbench::report
