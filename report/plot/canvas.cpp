@@ -12,13 +12,20 @@
 namespace depbench::report::plot_internal {
 namespace {
 
-// One OSMesa context at a time in the process: Mesa's OSMesa front end keeps global state
-// (the state tracker and its screen), and contexts are current per thread; serialising the
-// short GL section is simpler than reasoning about that, and the text pass and PNG encoding,
-// which take most of the time, run outside the lock.
-std::mutex& GlMutex() {
-  static std::mutex mutex;
-  return mutex;
+// One OSMesa context for the process, reused under a mutex: Mesa's OSMesa front end keeps
+// global state and contexts are current per thread, so renders are serialised; and creating
+// a context plus a fresh supersampled buffer (70 MB at 1600 x 1200 x 9 samples) per picture
+// cost more than drawing it (page faults). The text pass and PNG encoding run outside the
+// lock. Every piece of GL state we use is set on each render, so reuse cannot leak state.
+struct GlCache {
+  std::mutex mutex;
+  OSMesaContext ctx = nullptr;
+  std::vector<std::uint8_t> buffer;
+};
+
+GlCache& Gl() {
+  static GlCache* cache = new GlCache;  // never destroyed: renders may run during exit
+  return *cache;
 }
 
 // Segments for a circle of `radius` px: chords at most about 1 px long (in final pixels,
@@ -189,67 +196,74 @@ void Scene::Arrow(const Vec2& tail, const Vec2& tip, double w, double head, Rgba
 }
 
 bool Scene::Render(int ss, Image* out, std::string* error) const {
+  return RenderGeometry(ss, out, error) && DrawTexts(texts_, out, error);
+}
+
+bool Scene::RenderGeometry(int ss, Image* out, std::string* error) const {
   const int w = width_ * ss, h = height_ * ss;
-  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(w) * h * 4);
-  {
-    std::lock_guard<std::mutex> lock(GlMutex());
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
-    if (ctx == nullptr) {
-      *error = "plot: OSMesaCreateContextExt failed (no software OpenGL?)";
-      return false;
-    }
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
-      OSMesaDestroyContext(ctx);
-      *error = "plot: OSMesaMakeCurrent failed for " + std::to_string(w) + " x " +
-               std::to_string(h) + " px (supersampled); lower width_px or supersample";
-      return false;
-    }
-    // Rows top first, so image row y is buffer row y.
-    OSMesaPixelStore(OSMESA_Y_UP, 0);
-    glViewport(0, 0, w, h);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_DITHER);  // dithering would add position-dependent noise to blends
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-
-    std::vector<float> xy(xy_.size());
-    for (std::size_t i = 0; i < xy_.size(); ++i) xy[i] = static_cast<float>(xy_[i] * ss);
-    glEnableClientState(GL_VERTEX_ARRAY);
-    glEnableClientState(GL_COLOR_ARRAY);
-    glVertexPointer(2, GL_FLOAT, 0, xy.data());
-    glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
-    for (const Batch& b : batches_) {
-      if (b.count == 0) continue;
-      if (b.clipped) {
-        glEnable(GL_SCISSOR_TEST);
-        // GL's scissor origin is the bottom-left corner of the window.
-        glScissor(b.clip.left * ss, h - b.clip.bottom * ss, b.clip.width() * ss,
-                  b.clip.height() * ss);
-      } else {
-        glDisable(GL_SCISSOR_TEST);
-      }
-      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
-    }
-    glFinish();
-    const GLenum gl_error = glGetError();
-    OSMesaDestroyContext(ctx);
-    if (gl_error != GL_NO_ERROR) {
-      *error = "plot: OpenGL error " + std::to_string(gl_error);
-      return false;
-    }
-  }
-
-  // Box filter: the mean of ss x ss samples, rounded to nearest.
   out->width = width_;
   out->height = height_;
   out->rgb.assign(static_cast<std::size_t>(width_) * height_ * 3, 0);
+  GlCache& gl = Gl();
+  std::lock_guard<std::mutex> lock(gl.mutex);
+  if (gl.ctx == nullptr) {
+    gl.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    if (gl.ctx == nullptr) {
+      *error = "plot: OSMesaCreateContextExt failed (no software OpenGL?)";
+      return false;
+    }
+  }
+  gl.buffer.resize(static_cast<std::size_t>(w) * h * 4);
+  if (!OSMesaMakeCurrent(gl.ctx, gl.buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    *error = "plot: OSMesaMakeCurrent failed for " + std::to_string(w) + " x " +
+             std::to_string(h) + " px (supersampled); lower width_px or supersample";
+    return false;
+  }
+  // Rows top first, so image row y is buffer row y.
+  OSMesaPixelStore(OSMESA_Y_UP, 0);
+  glViewport(0, 0, w, h);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_DITHER);  // dithering would add position-dependent noise to blends
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+
+  std::vector<float> xy(xy_.size());
+  for (std::size_t i = 0; i < xy_.size(); ++i) xy[i] = static_cast<float>(xy_[i] * ss);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, xy.data());
+  glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
+  for (const Batch& b : batches_) {
+    if (b.count == 0) continue;
+    if (b.clipped) {
+      glEnable(GL_SCISSOR_TEST);
+      // GL's scissor origin is the bottom-left corner of the window.
+      glScissor(b.clip.left * ss, h - b.clip.bottom * ss, b.clip.width() * ss,
+                b.clip.height() * ss);
+    } else {
+      glDisable(GL_SCISSOR_TEST);
+    }
+    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
+  }
+  glFinish();
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  const GLenum gl_error = glGetError();
+  if (gl_error != GL_NO_ERROR) {
+    *error = "plot: OpenGL error " + std::to_string(gl_error);
+    return false;
+  }
+  const std::vector<std::uint8_t>& buffer = gl.buffer;
+
+  // Box filter: the mean of ss x ss samples, rounded to nearest.
   const unsigned n = static_cast<unsigned>(ss * ss);
   std::vector<unsigned> row_sum(static_cast<std::size_t>(width_) * 3);
   for (int y = 0; y < height_; ++y) {
@@ -271,7 +285,7 @@ bool Scene::Render(int ss, Image* out, std::string* error) const {
       dst[i] = static_cast<std::uint8_t>((row_sum[i] + n / 2) / n);
     }
   }
-  return DrawTexts(texts_, out, error);
+  return true;
 }
 
 }  // namespace depbench::report::plot_internal

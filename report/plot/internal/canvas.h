@@ -93,6 +93,8 @@ class Scene {
     bool clipped = false;
     PixelRect clip;
   };
+  // The locked GL section and the box filter; Render() adds the text after it.
+  bool RenderGeometry(int supersample, Image* out, std::string* error) const;
   void Vertex(const Vec2& p, Rgba c);
   Batch& Current();
 
