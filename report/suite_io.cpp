@@ -1,0 +1,332 @@
+#include "report/suite_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "planners/registry.h"
+#include "report/suite_families.h"
+#include "report/suite_yaml.h"
+#include "sim/scenario_io.h"
+
+namespace depbench::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool Fail(std::string* error, std::string message) {
+  if (error) *error = std::move(message);
+  return false;
+}
+
+struct Reader {
+  std::string source;
+  std::string base_dir;
+  std::string* error;
+
+  std::string Err(const YAML::Node& n, const std::string& key, const std::string& what) const {
+    return yaml::Error(source, n, key, what);
+  }
+
+  bool ParseChoice(const YAML::Node& n, const std::string& key, bool integer, ParamChoice* c) {
+    if (n.IsScalar()) {
+      c->kind = ParamChoice::Kind::kFixed;
+      if (!yaml::GetNumber(source, n, key, &c->lo, error)) return false;
+      c->hi = c->lo;
+    } else if (n.IsSequence()) {
+      if (n.size() != 2) {
+        return Fail(error, Err(n, key,
+                               "a range is [lo, hi] with 2 numbers, got " +
+                                   std::to_string(n.size()) +
+                                   " (for a list of values write {values: [...]})"));
+      }
+      c->kind = ParamChoice::Kind::kUniform;
+      if (!yaml::GetNumber(source, n[0], key + "[0]", &c->lo, error) ||
+          !yaml::GetNumber(source, n[1], key + "[1]", &c->hi, error)) {
+        return false;
+      }
+      if (!(c->lo <= c->hi)) {
+        return Fail(error, Err(n, key, "range [lo, hi] needs lo <= hi"));
+      }
+    } else if (n.IsMap()) {
+      if (!yaml::CheckMap(source, n, key, {"values"}, error)) return false;
+      const YAML::Node v = n["values"];
+      if (!v || !v.IsSequence() || v.size() == 0) {
+        return Fail(error, Err(n, key + ".values", "expected a non-empty list of numbers"));
+      }
+      c->kind = ParamChoice::Kind::kValues;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        double x = 0.0;
+        if (!yaml::GetNumber(source, v[i], key + ".values[" + std::to_string(i) + "]", &x, error)) {
+          return false;
+        }
+        c->values.push_back(x);
+      }
+    } else {
+      return Fail(error, Err(n, key, "expected a number, [lo, hi] or {values: [...]}"));
+    }
+    if (integer) {
+      std::vector<double> all = c->values;
+      all.push_back(c->lo);
+      all.push_back(c->hi);
+      for (double x : all) {
+        if (x != std::floor(x)) {
+          return Fail(error, Err(n, key, "must be whole numbers (an integer parameter)"));
+        }
+      }
+    }
+    return true;
+  }
+
+  bool ParseSettings(const YAML::Node& n, const std::string& key,
+                     std::vector<std::pair<std::string, std::string>>* out) {
+    std::vector<std::string> keys;
+    if (!yaml::Keys(source, n, key, &keys, error)) return false;
+    for (const auto& kv : n) {
+      YAML::Emitter e;
+      e << YAML::Flow << kv.second;
+      out->emplace_back(kv.first.Scalar(), e.c_str());
+    }
+    return true;
+  }
+
+  bool ParseScenario(const YAML::Node& n, const std::string& key, int default_trials,
+                     SuiteScenario* s) {
+    if (!yaml::CheckMap(source, n, key, {"file", "family", "name", "params", "set", "trials"},
+                        error)) {
+      return false;
+    }
+    s->where = yaml::Where(source, n);
+    const bool has_file = static_cast<bool>(n["file"]);
+    const bool has_family = static_cast<bool>(n["family"]);
+    if (has_file == has_family) {
+      return Fail(error, Err(n, key, "give exactly one of 'file' (a scenario file) and 'family' "
+                                     "(clutter, l_corridor, u_shape)"));
+    }
+    s->trials = default_trials;
+    if (n["trials"]) {
+      std::int64_t t = 0;
+      if (!yaml::GetInt(source, n["trials"], key + ".trials", 1, 100000, &t, error)) return false;
+      s->trials = static_cast<int>(t);
+    }
+    if (n["set"] && !ParseSettings(n["set"], key + ".set", &s->settings)) return false;
+    if (has_file) {
+      if (n["params"]) {
+        return Fail(error, Err(n["params"], key + ".params",
+                               "only family entries take params (use 'set' for a file's keys)"));
+      }
+      std::string rel;
+      if (!yaml::GetString(source, n["file"], key + ".file", &rel, error)) return false;
+      const fs::path p = fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir) / rel;
+      s->file = p.lexically_normal().string();
+      std::error_code ec;
+      if (!fs::is_regular_file(s->file, ec)) {
+        return Fail(error, Err(n["file"], key + ".file",
+                               "no such scenario file '" + s->file + "' (paths are relative to "
+                               "the suite file's folder)"));
+      }
+      std::string why;
+      if (!sim::LoadScenarioFile(s->file, &s->loaded, &why)) {
+        return Fail(error, Err(n["file"], key + ".file", "bad scenario file: " + why));
+      }
+      s->name = s->loaded.name;
+    } else {
+      if (!yaml::GetString(source, n["family"], key + ".family", &s->family, error)) return false;
+      std::vector<FamilyParamInfo> infos;
+      std::string why;
+      if (!FamilyParams(s->family, &infos, &why)) {
+        return Fail(error, Err(n["family"], key + ".family", why));
+      }
+      s->name = s->family;
+      if (n["params"]) {
+        const YAML::Node params = n["params"];
+        std::vector<std::string> allowed;
+        for (const FamilyParamInfo& i : infos) allowed.push_back(i.name);
+        if (!yaml::CheckMap(source, params, key + ".params", allowed, error)) return false;
+        for (const auto& kv : params) {
+          const std::string k = kv.first.Scalar();
+          bool integer = false;
+          for (const FamilyParamInfo& i : infos) integer = integer || (i.name == k && i.integer);
+          if (!ParseChoice(kv.second, key + ".params." + k, integer, &s->params[k])) return false;
+        }
+      }
+    }
+    if (n["name"] && !yaml::GetString(source, n["name"], key + ".name", &s->name, error)) {
+      return false;
+    }
+    if (!yaml::SafeName(s->name)) {
+      return Fail(error, Err(n["name"] ? n["name"] : n, key + ".name",
+                             "'" + s->name + "' cannot name a folder (allowed: letters, digits, "
+                             "'_', '-', '.'; give a 'name')"));
+    }
+    return true;
+  }
+
+  bool ParsePlanner(const YAML::Node& n, const std::string& key, SuitePlanner* p) {
+    YAML::Node name_node = n;
+    if (n.IsScalar()) {
+      if (!yaml::GetString(source, n, key, &p->planner, error)) return false;
+    } else {
+      if (!yaml::CheckMap(source, n, key, {"label", "planner", "params"}, error)) return false;
+      if (!n["planner"]) return Fail(error, Err(n, key + ".planner", "missing (e.g. planner: dep)"));
+      name_node = n["planner"];
+      if (!yaml::GetString(source, n["planner"], key + ".planner", &p->planner, error)) return false;
+      if (n["params"]) {
+        std::vector<std::string> keys;
+        if (!yaml::Keys(source, n["params"], key + ".params", &keys, error)) return false;
+        for (const auto& kv : n["params"]) {
+          const std::string k = kv.first.Scalar();
+          double v = 0.0;
+          if (!yaml::GetNumber(source, kv.second, key + ".params." + k, &v, error)) return false;
+          p->params[k] = v;
+        }
+      }
+      if (n["label"] && !yaml::GetString(source, n["label"], key + ".label", &p->label, error)) {
+        return false;
+      }
+    }
+    if (p->label.empty()) p->label = p->planner;
+    std::string why;
+    auto planner = planners::CreatePlanner(p->planner, &why);
+    if (!planner) return Fail(error, Err(name_node, key + ".planner", why));
+    if (!planner->Configure(p->params, &why)) {
+      return Fail(error, Err(n.IsMap() && n["params"] ? n["params"] : n, key + ".params", why));
+    }
+    if (!yaml::SafeName(p->label)) {
+      return Fail(error, Err(n, key + ".label",
+                             "'" + p->label + "' cannot name a folder (allowed: letters, digits, "
+                             "'_', '-', '.')"));
+    }
+    return true;
+  }
+
+  bool Amplitude(const YAML::Node& n, const std::string& key, double* out) {
+    if (!yaml::GetNumber(source, n, key, out, error)) return false;
+    if (*out < 0.0) return Fail(error, Err(n, key, "must be >= 0 (an amplitude)"));
+    return true;
+  }
+
+  bool ParseVary(const YAML::Node& n, SuiteVariation* v) {
+    if (!yaml::CheckMap(source, n, "vary", {"start", "obstacles", "sensor_noise", "odometry_noise"},
+                        error)) {
+      return false;
+    }
+    if (const YAML::Node s = n["start"]) {
+      if (!yaml::CheckMap(source, s, "vary.start", {"x", "y", "theta"}, error)) return false;
+      if (s["x"] && !Amplitude(s["x"], "vary.start.x", &v->start_x)) return false;
+      if (s["y"] && !Amplitude(s["y"], "vary.start.y", &v->start_y)) return false;
+      if (s["theta"] && !Amplitude(s["theta"], "vary.start.theta", &v->start_theta)) return false;
+      if (v->start_theta > 3.14159) {
+        return Fail(error, Err(s["theta"], "vary.start.theta", "must be <= pi rad"));
+      }
+    }
+    if (const YAML::Node o = n["obstacles"]) {
+      if (!yaml::CheckMap(source, o, "vary.obstacles", {"x", "y"}, error)) return false;
+      if (o["x"] && !Amplitude(o["x"], "vary.obstacles.x", &v->obstacle_x)) return false;
+      if (o["y"] && !Amplitude(o["y"], "vary.obstacles.y", &v->obstacle_y)) return false;
+    }
+    if (n["sensor_noise"] &&
+        !yaml::GetBool(source, n["sensor_noise"], "vary.sensor_noise", &v->sensor_noise, error)) {
+      return false;
+    }
+    if (n["odometry_noise"] && !yaml::GetBool(source, n["odometry_noise"], "vary.odometry_noise",
+                                              &v->odometry_noise, error)) {
+      return false;
+    }
+    return true;
+  }
+
+  bool ParseSuite(const YAML::Node& root, Suite* suite) {
+    if (!yaml::CheckMap(source, root, "",
+                        {"name", "seed", "trials", "wall_budget_s", "scenarios", "planners", "vary"},
+                        error)) {
+      return false;
+    }
+    suite->source = source;
+    suite->base_dir = base_dir;
+    suite->name = fs::path(source).stem().string();
+    if (root["name"] && !yaml::GetString(source, root["name"], "name", &suite->name, error)) {
+      return false;
+    }
+    if (root["seed"] && !yaml::GetUint64(source, root["seed"], "seed", &suite->seed, error)) {
+      return false;
+    }
+    if (root["trials"]) {
+      std::int64_t t = 0;
+      if (!yaml::GetInt(source, root["trials"], "trials", 1, 100000, &t, error)) return false;
+      suite->trials = static_cast<int>(t);
+    }
+    if (root["wall_budget_s"]) {
+      if (!yaml::GetNumber(source, root["wall_budget_s"], "wall_budget_s", &suite->wall_budget_s,
+                           error)) {
+        return false;
+      }
+      if (suite->wall_budget_s < 0.0) {
+        return Fail(error, Err(root["wall_budget_s"], "wall_budget_s", "must be >= 0 s (0: none)"));
+      }
+    }
+    if (root["vary"] && !ParseVary(root["vary"], &suite->vary)) return false;
+
+    const YAML::Node scenarios = root["scenarios"];
+    if (!scenarios || !scenarios.IsSequence() || scenarios.size() == 0) {
+      return Fail(error, Err(scenarios ? scenarios : root, "scenarios",
+                             "expected a non-empty list of {file: ...} or {family: ...}"));
+    }
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      SuiteScenario s;
+      const std::string key = "scenarios[" + std::to_string(i) + "]";
+      if (!ParseScenario(scenarios[i], key, suite->trials, &s)) return false;
+      if (!names.insert(s.name).second) {
+        return Fail(error, Err(scenarios[i], key + ".name",
+                               "scenario name '" + s.name + "' used twice (give a 'name')"));
+      }
+      suite->scenarios.push_back(std::move(s));
+    }
+    const YAML::Node planners_node = root["planners"];
+    if (!planners_node || !planners_node.IsSequence() || planners_node.size() == 0) {
+      return Fail(error, Err(planners_node ? planners_node : root, "planners",
+                             "expected a non-empty list of planner names or {label, planner, params}"));
+    }
+    std::set<std::string> labels;
+    for (std::size_t i = 0; i < planners_node.size(); ++i) {
+      SuitePlanner p;
+      const std::string key = "planners[" + std::to_string(i) + "]";
+      if (!ParsePlanner(planners_node[i], key, &p)) return false;
+      if (!labels.insert(p.label).second) {
+        return Fail(error, Err(planners_node[i], key + ".label",
+                               "label '" + p.label + "' used twice (give each a 'label')"));
+      }
+      suite->planners.push_back(std::move(p));
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+bool LoadSuiteString(std::string_view text, const std::string& source, const std::string& base_dir,
+                     Suite* suite, std::string* error) {
+  YAML::Node root;
+  if (!yaml::Parse(text, source, &root, error)) return false;
+  Reader r{source, base_dir, error};
+  Suite s;
+  if (!r.ParseSuite(root, &s)) return false;
+  *suite = std::move(s);
+  return true;
+}
+
+bool LoadSuiteFile(const std::string& path, Suite* suite, std::string* error) {
+  std::string text, why;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return Fail(error, path + ": no such suite file");
+  YAML::Node root;
+  if (!yaml::ParseFile(path, &root, error)) return false;
+  Reader r{path, fs::path(path).parent_path().string(), error};
+  Suite s;
+  if (!r.ParseSuite(root, &s)) return false;
+  *suite = std::move(s);
+  return true;
+}
+
+}  // namespace depbench::report

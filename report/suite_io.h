@@ -1,0 +1,101 @@
+// Suite files: which scenarios (files and families), which planners (each under a label,
+// optionally with its own parameters), how many trials, and what varies per trial. Loaded
+// as strictly as scenario files: one line "file:line:column: key: what is wrong (allowed
+// ...)". Every key is documented in docs/suites.md.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "planners/params.h"
+#include "sim/scenario.h"
+
+namespace depbench::report {
+
+/// How one family parameter is chosen per trial.
+struct ParamChoice {
+  enum class Kind {
+    kFixed,    // `width: 1.8`
+    kUniform,  // `width: [1.6, 2.0]`: uniform in [lo, hi) per trial (integers: lo..hi inclusive)
+    kValues,   // `width: {values: [1.6, 1.8, 2.0]}`: trial k takes values[k mod n] (a sweep)
+  };
+  Kind kind = Kind::kFixed;
+  double lo = 0.0;  // the value when kFixed
+  double hi = 0.0;
+  std::vector<double> values;
+};
+
+struct SuiteScenario {
+  /// Group name in results and folder name: [A-Za-z0-9_.-]+, unique within the suite.
+  std::string name;
+  /// "file:line:column" of the entry, for messages found later (building, jitter).
+  std::string where;
+  /// Exactly one of file (resolved against the suite file's folder) and family.
+  std::string file;
+  std::string family;
+  /// Family parameters (family entries only).
+  std::map<std::string, ParamChoice> params;
+  /// Scenario overrides in `--set` form (key path, YAML value), applied in file order
+  /// after the file is loaded or the family built.
+  std::vector<std::pair<std::string, std::string>> settings;
+  /// Trials of this scenario (the suite's `trials` unless the entry sets its own).
+  int trials = 0;
+  /// The loaded file (file entries only), before settings.
+  sim::Scenario loaded;
+};
+
+struct SuitePlanner {
+  /// Label in results and folder name ([A-Za-z0-9_.-]+, unique); the planner name when absent.
+  std::string label;
+  /// Registry name (planners/registry.h).
+  std::string planner;
+  /// Parameter overrides on top of the planner's defaults and the scenario's.
+  planners::ParamMap params;
+};
+
+/// What changes from trial to trial besides the run seed (which always changes and seeds the
+/// sensor and odometry noise). Amplitudes: each value is drawn uniformly in [-a, a].
+struct SuiteVariation {
+  double start_x = 0.0;      // m
+  double start_y = 0.0;      // m
+  double start_theta = 0.0;  // rad
+  /// Every obstacle (its centre, or every point of a wall or polygon) shifted by one
+  /// draw per obstacle.
+  double obstacle_x = 0.0;   // m
+  double obstacle_y = 0.0;   // m
+  /// false: LiDAR range noise and dropout set to 0 for every trial. true: the scenario's.
+  bool sensor_noise = true;
+  /// false: encoder tick noise set to 0. true: the scenario's.
+  bool odometry_noise = true;
+};
+
+struct Suite {
+  std::string name;
+  /// The suite file (messages only) and its folder (scenario files are relative to it).
+  std::string source;
+  std::string base_dir;
+  /// Suite seed: every run seed is mixed from it, the scenario name and the trial index.
+  std::uint64_t seed = 1;
+  /// Trials per scenario unless a scenario entry says otherwise.
+  int trials = 10;
+  /// Wall-clock budget per run, s (sim::RunOptions::wall_budget_s); over it the run is an
+  /// "error" and the suite goes on. 300 s: 100x a typical run, so only a hang reaches it.
+  double wall_budget_s = 300.0;
+  std::vector<SuiteScenario> scenarios;
+  std::vector<SuitePlanner> planners;
+  SuiteVariation vary;
+};
+
+/// Reads, parses and checks a suite file: syntax, keys, types, ranges, scenario files
+/// (loaded), planner names and parameters (configured once). On failure: false, one line.
+bool LoadSuiteFile(const std::string& path, Suite* suite, std::string* error);
+
+/// The same for text; `source` names it in messages, `base_dir` resolves scenario files.
+bool LoadSuiteString(std::string_view text, const std::string& source, const std::string& base_dir,
+                     Suite* suite, std::string* error);
+
+}  // namespace depbench::report

@@ -1,0 +1,426 @@
+#include "report/suite_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "report/atomic_file.h"
+#include "report/metrics.h"
+
+namespace depbench::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool Fail(std::string* error, std::string message) {
+  if (error) *error = std::move(message);
+  return false;
+}
+
+// A number from run.json; null and absent read as NaN (JSON has no infinity).
+double Get(const json& j, const char* a, const char* b = nullptr, const char* c = nullptr) {
+  const json* p = &j;
+  for (const char* k : {a, b, c}) {
+    if (!k) break;
+    if (!p->is_object() || !p->contains(k)) return kNaN;
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : kNaN;
+}
+
+json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json ToJson(const QuartileSummary& q) {
+  return {{"n", q.n}, {"median", Num(q.median)}, {"q1", Num(q.q1)}, {"q3", Num(q.q3)},
+          {"iqr", Num(q.iqr)}};
+}
+
+struct Run {
+  std::string label;
+  std::string scenario;
+  int trial = 0;
+  json data;
+};
+
+// Median of finite values, NaN when none.
+double MedianOf(std::vector<double> v) {
+  std::erase_if(v, [](double x) { return !std::isfinite(x); });
+  return v.empty() ? kNaN : Percentile(std::move(v), 0.5);
+}
+
+json Group(const std::vector<const Run*>& runs) {
+  int n = 0, successes = 0, collisions = 0, timeouts = 0, stuck = 0, errors = 0;
+  std::vector<double> time, length, efficiency, clearance, spl;
+  std::vector<double> plan_median, plan_p95, plan_cpu_median, cpu_pct_mean, cpu_pct_median,
+      rtf, wall;
+  double plan_max = kNaN, cpu_pct_max = kNaN, wall_total = 0.0;
+  for (const Run* r : runs) {
+    const json& d = r->data;
+    ++n;
+    const std::string outcome = d.value("outcome", "error");
+    if (outcome == "success") {
+      ++successes;
+      for (auto [vec, key] : {std::pair{&time, "time_s"}, {&length, "path_length_m"},
+                              {&efficiency, "path_efficiency"}, {&clearance, "min_clearance_m"}}) {
+        const double v = Get(d, "metrics", key);
+        if (std::isfinite(v)) vec->push_back(v);
+      }
+    } else if (outcome == "collision") {
+      ++collisions;
+    } else if (outcome == "timeout") {
+      ++timeouts;
+    } else if (outcome == "stuck") {
+      ++stuck;
+    } else {
+      ++errors;
+    }
+    // SPL: mean over every run with a failed (or error) run counting 0 (Anderson et al.).
+    const double s = Get(d, "metrics", "spl");
+    spl.push_back(std::isfinite(s) ? s : 0.0);
+    if (d.contains("cpu")) {
+      plan_median.push_back(Get(d, "cpu", "planner_us", "median"));
+      plan_p95.push_back(Get(d, "cpu", "planner_us", "p95"));
+      plan_cpu_median.push_back(Get(d, "cpu", "planner_cpu_us", "median"));
+      cpu_pct_mean.push_back(Get(d, "cpu", "planner_cpu_percent", "mean"));
+      cpu_pct_median.push_back(Get(d, "cpu", "planner_cpu_percent", "median"));
+      rtf.push_back(Get(d, "cpu", "real_time_factor"));
+      const double m = Get(d, "cpu", "planner_us", "max");
+      if (std::isfinite(m)) plan_max = std::isfinite(plan_max) ? std::max(plan_max, m) : m;
+      const double pm = Get(d, "cpu", "planner_cpu_percent", "max");
+      if (std::isfinite(pm)) cpu_pct_max = std::isfinite(cpu_pct_max) ? std::max(cpu_pct_max, pm) : pm;
+      const double w = Get(d, "cpu", "wall_s");
+      if (std::isfinite(w)) wall_total += w;
+    }
+  }
+  const Interval ci = WilsonInterval(successes, n);
+  double spl_mean = 0.0;
+  for (double x : spl) spl_mean += x;
+  spl_mean = spl.empty() ? kNaN : spl_mean / static_cast<double>(spl.size());
+  json g;
+  g["n"] = n;
+  g["successes"] = successes;
+  g["success_rate"] = n > 0 ? static_cast<double>(successes) / n : 0.0;
+  g["wilson_low"] = ci.low;
+  g["wilson_high"] = ci.high;
+  g["collisions"] = collisions;
+  g["timeouts"] = timeouts;
+  g["stuck"] = stuck;
+  g["errors"] = errors;
+  g["time_s"] = ToJson(Quartiles(time));
+  g["path_length_m"] = ToJson(Quartiles(length));
+  g["path_efficiency"] = ToJson(Quartiles(efficiency));
+  g["min_clearance_m"] = ToJson(Quartiles(clearance));
+  g["spl"] = Num(spl_mean);
+  json cpu;
+  cpu["planner_us_median"] = Num(MedianOf(plan_median));
+  cpu["planner_us_p95_median"] = Num(MedianOf(plan_p95));
+  cpu["planner_us_max"] = Num(plan_max);
+  cpu["planner_cpu_us_median"] = Num(MedianOf(plan_cpu_median));
+  cpu["planner_cpu_percent_mean"] = Num(MedianOf(cpu_pct_mean));
+  cpu["planner_cpu_percent_median"] = Num(MedianOf(cpu_pct_median));
+  cpu["planner_cpu_percent_max"] = Num(cpu_pct_max);
+  cpu["real_time_factor_median"] = Num(MedianOf(rtf));
+  cpu["wall_s_total"] = wall_total;
+  g["cpu"] = std::move(cpu);
+  return g;
+}
+
+bool ParseTrial(const std::string& file, int* trial) {
+  const std::string prefix = "trial_", suffix = ".json";
+  if (file.size() <= prefix.size() + suffix.size() || file.rfind(prefix, 0) != 0 ||
+      file.substr(file.size() - suffix.size()) != suffix) {
+    return false;
+  }
+  const std::string digits = file.substr(prefix.size(), file.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 6 || digits.find_first_not_of("0123456789") != std::string::npos) {
+    return false;
+  }
+  *trial = std::stoi(digits);
+  return true;
+}
+
+std::vector<std::string> SortedDirs(const fs::path& p) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(p, ec)) {
+    if (e.is_directory(ec)) out.push_back(e.path().filename().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Appends pieces one by one: "lit" + std::string chains trip GCC 12's false -Wrestrict.
+void Cat(std::string& out, std::initializer_list<std::string_view> parts) {
+  for (std::string_view p : parts) out.append(p);
+}
+
+std::string Fmt(const json& v, const char* format) {
+  if (!v.is_number()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v.get<double>());
+  return buf;
+}
+
+std::string HtmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+struct Column {
+  const char* title;
+  std::string (*cell)(const json& g);
+};
+
+std::string Rate(const json& g) {
+  return Fmt(g["success_rate"], "%.2f") + " [" + Fmt(g["wilson_low"], "%.2f") + ", " +
+         Fmt(g["wilson_high"], "%.2f") + "]";
+}
+std::string MedIqr(const json& q, const char* f) {
+  return Fmt(q["median"], f) + " (" + Fmt(q["iqr"], f) + ")";
+}
+
+const std::vector<Column>& ResultColumns() {
+  static const std::vector<Column> cols = {
+      {"planner", [](const json& g) { return g["planner"].get<std::string>(); }},
+      {"scenario", [](const json& g) { return g["scenario"].get<std::string>(); }},
+      {"n", [](const json& g) { return std::to_string(g["n"].get<int>()); }},
+      {"success", [](const json& g) { return std::to_string(g["successes"].get<int>()); }},
+      {"rate [95% Wilson]", Rate},
+      {"coll", [](const json& g) { return std::to_string(g["collisions"].get<int>()); }},
+      {"timeout", [](const json& g) { return std::to_string(g["timeouts"].get<int>()); }},
+      {"stuck", [](const json& g) { return std::to_string(g["stuck"].get<int>()); }},
+      {"error", [](const json& g) { return std::to_string(g["errors"].get<int>()); }},
+      {"time s, median (IQR)", [](const json& g) { return MedIqr(g["time_s"], "%.1f"); }},
+      {"path m", [](const json& g) { return MedIqr(g["path_length_m"], "%.2f"); }},
+      {"efficiency", [](const json& g) { return MedIqr(g["path_efficiency"], "%.3f"); }},
+      {"min clearance m", [](const json& g) { return MedIqr(g["min_clearance_m"], "%.3f"); }},
+      {"SPL", [](const json& g) { return Fmt(g["spl"], "%.3f"); }},
+  };
+  return cols;
+}
+
+const std::vector<Column>& CpuColumns() {
+  static const std::vector<Column> cols = {
+      {"planner", [](const json& g) { return g["planner"].get<std::string>(); }},
+      {"scenario", [](const json& g) { return g["scenario"].get<std::string>(); }},
+      {"plan us median", [](const json& g) { return Fmt(g["cpu"]["planner_us_median"], "%.1f"); }},
+      {"plan us p95", [](const json& g) { return Fmt(g["cpu"]["planner_us_p95_median"], "%.1f"); }},
+      {"plan us max", [](const json& g) { return Fmt(g["cpu"]["planner_us_max"], "%.1f"); }},
+      {"cpu % mean", [](const json& g) { return Fmt(g["cpu"]["planner_cpu_percent_mean"], "%.3f"); }},
+      {"cpu % max", [](const json& g) { return Fmt(g["cpu"]["planner_cpu_percent_max"], "%.3f"); }},
+      {"real-time factor", [](const json& g) { return Fmt(g["cpu"]["real_time_factor_median"], "%.1f"); }},
+  };
+  return cols;
+}
+
+std::string MarkdownTable(const std::vector<Column>& cols, const json& rows) {
+  std::string out = "|";
+  for (const Column& c : cols) Cat(out, {" ", c.title, " |"});
+  out += "\n|";
+  for (std::size_t i = 0; i < cols.size(); ++i) out += "---|";
+  out += "\n";
+  for (const json& g : rows) {
+    out += "|";
+    for (const Column& c : cols) Cat(out, {" ", c.cell(g), " |"});
+    out += "\n";
+  }
+  return out;
+}
+
+std::string HtmlTable(const std::vector<Column>& cols, const json& rows) {
+  std::string out = "<table>\n<tr>";
+  for (const Column& c : cols) out += "<th>" + HtmlEscape(c.title) + "</th>";
+  out += "</tr>\n";
+  for (const json& g : rows) {
+    out += "<tr>";
+    for (const Column& c : cols) out += "<td>" + HtmlEscape(c.cell(g)) + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+}  // namespace
+
+Interval WilsonInterval(int successes, int n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double nn = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / nn;
+  const double z2 = z * z;
+  const double denom = 1.0 + z2 / nn;
+  const double centre = (p + z2 / (2.0 * nn)) / denom;
+  const double half = z / denom * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn));
+  return {std::clamp(centre - half, 0.0, 1.0), std::clamp(centre + half, 0.0, 1.0)};
+}
+
+QuartileSummary Quartiles(const std::vector<double>& values) {
+  QuartileSummary q;
+  q.n = static_cast<int>(values.size());
+  if (values.empty()) {
+    q.median = q.q1 = q.q3 = q.iqr = kNaN;
+    return q;
+  }
+  q.median = Percentile(values, 0.5);
+  q.q1 = Percentile(values, 0.25);
+  q.q3 = Percentile(values, 0.75);
+  q.iqr = q.q3 - q.q1;
+  return q;
+}
+
+bool SummarizeRuns(const std::string& dir, const std::string& suite_name, json* summary,
+                   std::string* error) {
+  const fs::path runs_dir = fs::path(dir) / "runs";
+  std::error_code ec;
+  if (!fs::is_directory(runs_dir, ec)) return Fail(error, runs_dir.string() + ": no runs folder");
+  std::vector<Run> runs;
+  for (const std::string& label : SortedDirs(runs_dir)) {
+    for (const std::string& scenario : SortedDirs(runs_dir / label)) {
+      std::vector<Run> here;
+      for (const auto& e : fs::directory_iterator(runs_dir / label / scenario, ec)) {
+        int trial = 0;
+        if (!e.is_regular_file(ec) || !ParseTrial(e.path().filename().string(), &trial)) continue;
+        std::string text;
+        if (!ReadFile(e.path().string(), &text, error)) return false;
+        Run r{label, scenario, trial, json()};
+        try {
+          r.data = json::parse(text);
+        } catch (const json::exception& x) {
+          return Fail(error, e.path().string() + ": not a run file: " + x.what());
+        }
+        if (!r.data.is_object() || !r.data.contains("outcome")) {
+          return Fail(error, e.path().string() + ": not a run file (no 'outcome')");
+        }
+        here.push_back(std::move(r));
+      }
+      std::sort(here.begin(), here.end(), [](const Run& a, const Run& b) { return a.trial < b.trial; });
+      for (Run& r : here) runs.push_back(std::move(r));
+    }
+  }
+  json groups = json::array(), overall = json::array();
+  std::map<std::string, std::vector<const Run*>> by_label;
+  std::map<std::pair<std::string, std::string>, std::vector<const Run*>> by_group;
+  for (const Run& r : runs) {
+    by_label[r.label].push_back(&r);
+    by_group[{r.label, r.scenario}].push_back(&r);
+  }
+  for (const auto& [key, members] : by_group) {
+    json g = Group(members);
+    g["planner"] = key.first;
+    g["planner_name"] = members.front()->data.value("planner", key.first);
+    g["scenario"] = key.second;
+    groups.push_back(std::move(g));
+  }
+  for (const auto& [label, members] : by_label) {
+    json g = Group(members);
+    g["planner"] = label;
+    g["planner_name"] = members.front()->data.value("planner", label);
+    g["scenario"] = "ALL";
+    overall.push_back(std::move(g));
+  }
+  json s;
+  s["suite"] = suite_name;
+  s["runs"] = runs.size();
+  s["groups"] = std::move(groups);
+  s["overall"] = std::move(overall);
+  *summary = std::move(s);
+  return true;
+}
+
+json WithoutTiming(const json& summary) {
+  json s = summary;
+  for (const char* list : {"groups", "overall"}) {
+    if (!s.contains(list)) continue;
+    for (json& g : s[list]) g.erase("cpu");
+  }
+  return s;
+}
+
+std::string SummaryMarkdown(const json& summary) {
+  std::string out = "# Suite " + summary.value("suite", std::string()) + "\n\n";
+  out += std::to_string(summary.value("runs", 0)) +
+         " runs. Success rate with its 95 % Wilson interval; time, path, efficiency and "
+         "clearance are medians (IQR) over successful runs; SPL is the mean over all runs.\n\n";
+  out += "## Per planner and scenario\n\n" + MarkdownTable(ResultColumns(), summary["groups"]);
+  out += "\n## Per planner, all scenarios\n\n" + MarkdownTable(ResultColumns(), summary["overall"]);
+  out += "\n## CPU (timing: machine-dependent, never compared)\n\n" +
+         MarkdownTable(CpuColumns(), summary["groups"]);
+  return out;
+}
+
+std::string SummaryCsv(const json& summary) {
+  std::string out =
+      "planner,scenario,n,successes,success_rate,wilson_low,wilson_high,collisions,timeouts,"
+      "stuck,errors,time_s_median,time_s_iqr,path_length_m_median,path_length_m_iqr,"
+      "path_efficiency_median,path_efficiency_iqr,min_clearance_m_median,min_clearance_m_iqr,spl,"
+      "planner_us_median,planner_cpu_percent_mean,planner_cpu_percent_max\n";
+  auto num = [](const json& v) { return v.is_number() ? Fmt(v, "%.6g") : std::string(); };
+  for (const char* list : {"groups", "overall"}) {
+    for (const json& g : summary[list]) {
+      const auto i = [&](const char* k) { return std::to_string(g[k].get<int>()); };
+      Cat(out, {g["planner"].get<std::string>(), ",", g["scenario"].get<std::string>(), ",",
+                i("n"), ",", i("successes"), ",", num(g["success_rate"]), ",",
+                num(g["wilson_low"]), ",", num(g["wilson_high"]), ",", i("collisions"), ",",
+                i("timeouts"), ",", i("stuck"), ",", i("errors")});
+      for (const char* k : {"time_s", "path_length_m", "path_efficiency", "min_clearance_m"}) {
+        Cat(out, {",", num(g[k]["median"]), ",", num(g[k]["iqr"])});
+      }
+      Cat(out, {",", num(g["spl"]), ",", num(g["cpu"]["planner_us_median"]), ",",
+                num(g["cpu"]["planner_cpu_percent_mean"]), ",",
+                num(g["cpu"]["planner_cpu_percent_max"]), "\n"});
+    }
+  }
+  return out;
+}
+
+std::string SuiteReportHtml(const json& summary, const std::vector<ReportPicture>& pictures) {
+  const std::string name = HtmlEscape(summary.value("suite", std::string()));
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>depbench "
+      "suite " + name + "</title>\n<style>\n"
+      "body{font-family:sans-serif;max-width:1400px;margin:2em auto;padding:0 1em;color:#222}\n"
+      "table{border-collapse:collapse;margin:1em 0;font-size:14px}\n"
+      "th,td{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
+      "th{background:#eee}td:first-child,td:nth-child(2){text-align:left}\n"
+      "img{max-width:100%;border:1px solid #ccc}\n</style>\n</head>\n<body>\n";
+  out += "<h1>Suite " + name + "</h1>\n<p>" + std::to_string(summary.value("runs", 0)) +
+         " runs. Success rate with its 95 % Wilson interval; time, path, efficiency and "
+         "clearance: median (IQR) over successful runs; SPL: mean over all runs. Files: "
+         "<a href=\"summary.json\">summary.json</a>, <a href=\"summary.md\">summary.md</a>, "
+         "<a href=\"summary.csv\">summary.csv</a>, run files under <code>runs/</code>.</p>\n";
+  out += "<h2>Per planner and scenario</h2>\n" + HtmlTable(ResultColumns(), summary["groups"]);
+  out += "<h2>Per planner, all scenarios</h2>\n" + HtmlTable(ResultColumns(), summary["overall"]);
+  out += "<h2>CPU</h2>\n<p>Timing depends on the machine; it is never compared by the gate.</p>\n" +
+         HtmlTable(CpuColumns(), summary["groups"]);
+  if (!pictures.empty()) {
+    out += "<h2>Trial 0 of each planner</h2>\n";
+    for (const ReportPicture& p : pictures) {
+      out += "<h3>" + HtmlEscape(p.scenario) + "</h3>\n<a href=\"" + HtmlEscape(p.file) +
+             "\"><img src=\"" + HtmlEscape(p.file) + "\" alt=\"" + HtmlEscape(p.scenario) +
+             "\"></a>\n";
+    }
+  }
+  return out + "</body>\n</html>\n";
+}
+
+bool WriteSummaryFiles(const std::string& dir, const json& summary, std::string* error) {
+  const fs::path d(dir);
+  return WriteFileAtomic((d / "summary.json").string(), summary.dump(2) + "\n", error) &&
+         WriteFileAtomic((d / "summary.md").string(), SummaryMarkdown(summary), error) &&
+         WriteFileAtomic((d / "summary.csv").string(), SummaryCsv(summary), error);
+}
+
+}  // namespace depbench::report
