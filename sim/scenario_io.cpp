@@ -1,0 +1,970 @@
+#include "sim/scenario_io.h"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "planners/registry.h"
+#include "sim/internal/scenario_keys.h"
+
+namespace depbench::sim {
+namespace {
+
+using internal::Field;
+using internal::FieldRef;
+using internal::FormatNumber;
+
+// A problem found while loading: where, and the message starting with its key path.
+struct LoadError {
+  YAML::Mark mark;
+  std::string message;
+};
+
+[[noreturn]] void Throw(const YAML::Mark& mark, std::string message) {
+  throw LoadError{mark, std::move(message)};
+}
+
+std::string Join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string Idx(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+std::string Clip(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (out.size() >= 40) return out + "...";
+    out += (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+  }
+  return out;
+}
+
+/// What a node is, for "got ..." in messages.
+std::string Describe(const YAML::Node& n) {
+  if (n.IsNull()) return "nothing";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  if (n.Tag() == "!") return "the string \"" + Clip(n.Scalar()) + "\"";
+  return Clip(n.Scalar());
+}
+
+YAML::Mark MarkOf(const YAML::Node& n, const YAML::Mark& fallback) {
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? fallback : m;
+}
+
+// ---- Scalars -------------------------------------------------------------------------
+
+bool IsPlain(const YAML::Node& n) { return n.IsScalar() && n.Tag() == "?"; }
+
+bool LooksNonFinite(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.erase(0, 1);
+  return s == ".nan" || s == ".inf" || s == "nan" || s == "inf" || s == "infinity";
+}
+
+/// A finite double from a plain scalar, or an error message fragment in *why.
+bool ParseDouble(const YAML::Node& n, double* out, std::string* why) {
+  if (!IsPlain(n)) {
+    *why = Describe(n);
+    return false;
+  }
+  const std::string& s = n.Scalar();
+  if (LooksNonFinite(s)) {
+    *why = s + " (not finite)";
+    return false;
+  }
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (b != e && *b == '+') ++b;
+  double v = 0.0;
+  const auto res = std::from_chars(b, e, v, std::chars_format::general);
+  if (res.ec == std::errc::result_out_of_range) {
+    *why = s + " (out of the range of a double)";
+    return false;
+  }
+  if (res.ec != std::errc() || res.ptr != e || b == e || !std::isfinite(v)) {
+    *why = Describe(n);
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+template <typename Int>
+bool ParseInteger(const YAML::Node& n, Int* out, std::string* why) {
+  if (!IsPlain(n)) {
+    *why = Describe(n);
+    return false;
+  }
+  const std::string& s = n.Scalar();
+  const char* b = s.data();
+  const char* e = s.data() + s.size();
+  if (b != e && *b == '+') ++b;
+  Int v{};
+  const auto res = std::from_chars(b, e, v);
+  if (res.ec != std::errc() || res.ptr != e || b == e) {
+    *why = Describe(n);
+    return false;
+  }
+  *out = v;
+  return true;
+}
+
+bool ParseBool(const YAML::Node& n, bool* out) {
+  if (!IsPlain(n)) return false;
+  const std::string& s = n.Scalar();
+  if (s == "true" || s == "True" || s == "TRUE") {
+    *out = true;
+    return true;
+  }
+  if (s == "false" || s == "False" || s == "FALSE") {
+    *out = false;
+    return true;
+  }
+  return false;
+}
+
+// ---- The loader ----------------------------------------------------------------------
+
+// Structured keys beside the scalar table, by the map they appear in.
+const std::map<std::string, std::vector<std::string>> kStructured = {
+    {"", {"planners"}},
+    {"world", {"bounds", "obstacles"}},
+    {"robot", {"body_polygon"}},
+};
+
+// Keys that must be present whenever their parent map is (file loading only).
+const std::set<std::string> kRequired = {"name", "goal", "goal.x", "goal.y", "start.x",
+                                         "start.y"};
+
+const std::vector<std::string> kObstacleTypes = {"wall", "box", "circle", "polygon"};
+
+/// Known keys directly below `prefix`, in file order.
+std::vector<std::string> ChildKeys(const std::string& prefix) {
+  std::vector<std::string> out;
+  auto add = [&](const std::string& k) {
+    if (std::find(out.begin(), out.end(), k) == out.end()) out.push_back(k);
+  };
+  const std::string lead = prefix.empty() ? "" : prefix + ".";
+  for (const Field& f : internal::Fields()) {
+    const std::string p = f.path;
+    if (p.compare(0, lead.size(), lead) != 0) continue;
+    const std::string rest = p.substr(lead.size());
+    add(rest.substr(0, rest.find('.')));
+  }
+  if (auto it = kStructured.find(prefix); it != kStructured.end()) {
+    for (const std::string& k : it->second) add(k);
+  }
+  return out;
+}
+
+std::string ListText(const std::vector<std::string>& v) {
+  std::string s;
+  for (const std::string& k : v) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+[[noreturn]] void UnknownKey(const YAML::Mark& mark, const std::string& path,
+                             const std::string& key, const std::vector<std::string>& known) {
+  std::string msg = path + ": unknown key (";
+  const std::string near = planners::NearestName(key, known);
+  if (!near.empty()) msg += "did you mean '" + near + "'? ";
+  Throw(mark, msg + "known here: " + ListText(known) + ")");
+}
+
+class Loader {
+ public:
+  Loader(Scenario* s, bool file_mode) : s_(s), file_mode_(file_mode) {}
+
+  std::map<std::string, YAML::Mark> marks;
+
+  /// Walks map `node` at `prefix` ("" for the top level) into the scenario.
+  void Map(const YAML::Node& node, const std::string& prefix, const YAML::Mark& where) {
+    const std::vector<std::string> known = ChildKeys(prefix);
+    if (!node.IsMap()) {
+      Throw(MarkOf(node, where), (prefix.empty() ? std::string("scenario") : prefix) +
+                                     ": must be a map with keys " + ListText(known) + ", got " +
+                                     Describe(node));
+    }
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : node) {
+      const YAML::Node& k = kv.first;
+      const YAML::Node& v = kv.second;
+      const std::string key = Key(k, prefix, seen, where);
+      const std::string path = Join(prefix, key);
+      marks[path] = MarkOf(v, MarkOf(k, where));
+      if (path == "world.bounds") {
+        Bounds(v, path, marks[path]);
+      } else if (path == "world.obstacles") {
+        Obstacles(v, path, marks[path]);
+      } else if (path == "robot.body_polygon") {
+        s_->robot.body_polygon = Points(v, path, marks[path]);
+      } else if (path == "planners") {
+        Planners(v, path, marks[path]);
+      } else if (const Field* f = internal::FindField(path)) {
+        Scalar(v, *f, marks[path]);
+      } else if (std::find(known.begin(), known.end(), key) != known.end()) {
+        Map(v, path, marks[path]);
+      } else {
+        UnknownKey(MarkOf(k, where), path, key, known);
+      }
+    }
+    if (file_mode_) {
+      for (const std::string& r : kRequired) {
+        const std::size_t dot = r.rfind('.');
+        const std::string parent = dot == std::string::npos ? "" : r.substr(0, dot);
+        if (parent == prefix && !seen.count(r.substr(dot == std::string::npos ? 0 : dot + 1))) {
+          Throw(MarkOf(node, where), r + ": missing (this key is required)");
+        }
+      }
+    }
+  }
+
+ private:
+  /// The key's name; rejects non-scalar and repeated keys.
+  std::string Key(const YAML::Node& k, const std::string& prefix,
+                  std::map<std::string, YAML::Mark>& seen, const YAML::Mark& where) {
+    const YAML::Mark km = MarkOf(k, where);
+    if (!k.IsScalar()) {
+      Throw(km, (prefix.empty() ? std::string("scenario") : prefix) +
+                    ": keys must be plain names, got " + Describe(k));
+    }
+    const std::string key = k.Scalar();
+    const auto [it, fresh] = seen.emplace(key, km);
+    if (!fresh) {
+      Throw(km, Join(prefix, key) + ": duplicate key, first at line " +
+                    std::to_string(it->second.line + 1) + " (allowed: each key once)");
+    }
+    return key;
+  }
+
+  void Scalar(const YAML::Node& v, const Field& f, const YAML::Mark& m) {
+    const std::string allowed = internal::AllowedText(f);
+    auto bad = [&](const std::string& got) {
+      Throw(m, std::string(f.path) + ": must be " + allowed + ", got " + got);
+    };
+    FieldRef r = f.ref(*s_);
+    std::string why;
+    if (auto* d = std::get_if<double*>(&r)) {
+      if (!ParseDouble(v, *d, &why)) bad(why);
+    } else if (auto* o = std::get_if<std::optional<double>*>(&r)) {
+      double x = 0.0;
+      if (!ParseDouble(v, &x, &why)) bad(why);
+      **o = x;
+    } else if (auto* i = std::get_if<int*>(&r)) {
+      long long x = 0;
+      if (!ParseInteger(v, &x, &why)) bad(why);
+      // Range first in 64 bits so a huge value is reported as written, not wrapped.
+      if (x < static_cast<long long>(f.lo) || x > static_cast<long long>(f.hi)) {
+        bad(v.Scalar());
+      }
+      **i = static_cast<int>(x);
+    } else if (auto* u = std::get_if<std::uint64_t*>(&r)) {
+      unsigned long long x = 0;
+      if (!ParseInteger(v, &x, &why)) bad(why);
+      **u = x;
+    } else if (auto* b = std::get_if<bool*>(&r)) {
+      if (!ParseBool(v, *b)) bad(Describe(v));
+    } else if (auto* dm = std::get_if<DriveModel*>(&r)) {
+      if (IsPlain(v) && v.Scalar() == "traction") {
+        **dm = DriveModel::kTraction;
+      } else if (IsPlain(v) && v.Scalar() == "ideal") {
+        **dm = DriveModel::kIdeal;
+      } else {
+        bad(Describe(v));
+      }
+    } else if (auto* str = std::get_if<std::string*>(&r)) {
+      if (!v.IsScalar()) bad(Describe(v));
+      **str = v.Scalar();
+    }
+    std::string range_error;
+    if (!internal::CheckField(f, *s_, &range_error)) Throw(m, range_error);
+  }
+
+  double Number(const YAML::Node& v, const std::string& path, const YAML::Mark& m,
+                const char* allowed) {
+    double x = 0.0;
+    std::string why;
+    if (!ParseDouble(v, &x, &why)) Throw(m, path + ": must be " + allowed + ", got " + why);
+    return x;
+  }
+
+  Vec2 Point(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsSequence() || v.size() != 2) {
+      Throw(m, path + ": must be a point [x, y] in m, got " +
+                   (v.IsSequence() ? "a list of " + std::to_string(v.size()) : Describe(v)));
+    }
+    Vec2 p;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const YAML::Node c = v[i];
+      const std::string cp = Idx(path, i);
+      marks[cp] = MarkOf(c, m);
+      p[static_cast<Eigen::Index>(i)] = Number(c, cp, marks[cp], "a finite number (m)");
+    }
+    return p;
+  }
+
+  std::vector<Vec2> Points(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsSequence()) {
+      Throw(m, path + ": must be a list of points [[x, y], ...] in m, got " + Describe(v));
+    }
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const YAML::Node p = v[i];
+      const std::string pp = Idx(path, i);
+      marks[pp] = MarkOf(p, m);
+      out.push_back(Point(p, pp, marks[pp]));
+    }
+    return out;
+  }
+
+  void Bounds(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsMap()) {
+      Throw(m, path + ": must be a map {min: [x, y], max: [x, y]}, got " + Describe(v));
+    }
+    std::map<std::string, YAML::Mark> seen;
+    std::optional<Vec2> lo, hi;
+    for (const auto& kv : v) {
+      const std::string key = Key(kv.first, path, seen, m);
+      const std::string kp = Join(path, key);
+      marks[kp] = MarkOf(kv.second, m);
+      if (key == "min") {
+        lo = Point(kv.second, kp, marks[kp]);
+      } else if (key == "max") {
+        hi = Point(kv.second, kp, marks[kp]);
+      } else {
+        UnknownKey(MarkOf(kv.first, m), kp, key, {"min", "max"});
+      }
+    }
+    if (!lo || !hi) {
+      Throw(m, path + (lo ? ".max" : ".min") + ": missing (bounds need both min and max)");
+    }
+    s_->world.bounds = std::make_pair(*lo, *hi);
+  }
+
+  void Obstacles(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsSequence()) {
+      Throw(m, path + ": must be a list of obstacles (each a map with a type: " +
+                   ListText(kObstacleTypes) + "), got " + Describe(v));
+    }
+    std::vector<Obstacle> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const YAML::Node item = v[i];
+      const std::string ip = Idx(path, i);
+      marks[ip] = MarkOf(item, m);
+      out.push_back(OneObstacle(item, ip, marks[ip]));
+    }
+    s_->world.obstacles = std::move(out);
+  }
+
+  Obstacle OneObstacle(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsMap()) {
+      Throw(m, path + ": must be a map with a type (" + ListText(kObstacleTypes) + "), got " +
+                   Describe(v));
+    }
+    std::string type;
+    for (const auto& kv : v) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == "type") {
+        const YAML::Mark tm = MarkOf(kv.second, m);
+        if (!IsPlain(kv.second) || std::find(kObstacleTypes.begin(), kObstacleTypes.end(),
+                                              kv.second.Scalar()) == kObstacleTypes.end()) {
+          std::string msg = path + ".type: unknown obstacle type " + Describe(kv.second) + " (";
+          const std::string near =
+              kv.second.IsScalar() ? planners::NearestName(kv.second.Scalar(), kObstacleTypes)
+                                    : std::string();
+          if (!near.empty()) msg += "did you mean '" + near + "'? ";
+          Throw(tm, msg + "allowed: " + ListText(kObstacleTypes) + ")");
+        }
+        type = kv.second.Scalar();
+      }
+    }
+    if (type.empty()) {
+      Throw(m, path + ".type: missing (allowed: " + ListText(kObstacleTypes) + ")");
+    }
+    std::vector<std::string> keys, required;
+    if (type == "wall") {
+      keys = {"type", "points", "thickness"};
+      required = {"points"};
+    } else if (type == "box") {
+      keys = {"type", "center", "size", "angle"};
+      required = {"center", "size"};
+    } else if (type == "circle") {
+      keys = {"type", "center", "radius"};
+      required = {"center", "radius"};
+    } else {
+      keys = {"type", "points"};
+      required = {"points"};
+    }
+    Wall wall;
+    Box box;
+    Circle circle;
+    Polygon polygon;
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : v) {
+      const std::string key = Key(kv.first, path, seen, m);
+      const std::string kp = Join(path, key);
+      const YAML::Node& val = kv.second;
+      marks[kp] = MarkOf(val, m);
+      const YAML::Mark& km = marks[kp];
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+        UnknownKey(MarkOf(kv.first, m), kp, key, keys);
+      }
+      if (key == "type") continue;
+      if (key == "points") {
+        (type == "wall" ? wall.points : polygon.points) = Points(val, kp, km);
+      } else if (key == "thickness") {
+        wall.thickness = Number(val, kp, km, "a number in (0, 100] m");
+      } else if (key == "center") {
+        (type == "box" ? box.center : circle.center) = Point(val, kp, km);
+      } else if (key == "size") {
+        box.size = Point(val, kp, km);
+      } else if (key == "angle") {
+        box.angle = Number(val, kp, km, "a finite number (rad)");
+      } else if (key == "radius") {
+        circle.radius = Number(val, kp, km, "a number > 0 m");
+      }
+    }
+    for (const std::string& r : required) {
+      if (!seen.count(r)) Throw(m, path + "." + r + ": missing (a " + type + " needs it)");
+    }
+    if (type == "wall") return wall;
+    if (type == "box") return box;
+    if (type == "circle") return circle;
+    return polygon;
+  }
+
+  void Planners(const YAML::Node& v, const std::string& path, const YAML::Mark& m) {
+    if (!v.IsMap()) {
+      Throw(m, path + ": must be a map from planner name to parameters, got " + Describe(v));
+    }
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : v) {
+      const std::string name = Key(kv.first, path, seen, m);
+      const std::string pp = Join(path, name);
+      std::string error;
+      if (!internal::CheckPlannerName(name, pp, &error)) Throw(MarkOf(kv.first, m), error);
+      marks[pp] = MarkOf(kv.second, m);
+      const YAML::Node& params = kv.second;
+      if (!params.IsMap()) {
+        Throw(marks[pp], pp + ": must be a map of parameter: number, got " + Describe(params));
+      }
+      std::map<std::string, YAML::Mark> seen_params;
+      planners::ParamMap& out = s_->planner_params[name];
+      for (const auto& kv2 : params) {
+        const std::string key = Key(kv2.first, pp, seen_params, marks[pp]);
+        const std::string kp = Join(pp, key);
+        marks[kp] = MarkOf(kv2.second, marks[pp]);
+        bool flag = false;
+        if (ParseBool(kv2.second, &flag)) {
+          out[key] = flag ? 1.0 : 0.0;  // planners take booleans as 0 / 1
+        } else {
+          out[key] = Number(kv2.second, kp, marks[kp], "a finite number, true or false");
+        }
+      }
+    }
+  }
+
+  Scenario* s_;
+  bool file_mode_;
+};
+
+// ---- Text checks and parsing ---------------------------------------------------------
+
+YAML::Mark MakeMark(int line, int column) {
+  YAML::Mark m = YAML::Mark::null_mark();
+  m.pos = 0;
+  m.line = line;
+  m.column = column;
+  return m;
+}
+
+/// Rejects bytes that are not UTF-8 text (NUL, control characters, invalid sequences).
+void CheckText(std::string_view text) {
+  int line = 0;
+  int column = 0;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t len = 1;
+    bool ok = true;
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      ++i;
+      continue;
+    }
+    if (c < 0x80) {
+      ok = c >= 0x20 || c == '\t' || c == '\r';
+      ok = ok && c != 0x7f;
+    } else {
+      // Lead byte -> length and the allowed range of the second byte (no overlongs, no
+      // surrogates, nothing past U+10FFFF).
+      unsigned lo = 0x80, hi = 0xbf;
+      if (c >= 0xc2 && c <= 0xdf) {
+        len = 2;
+      } else if (c >= 0xe0 && c <= 0xef) {
+        len = 3;
+        if (c == 0xe0) lo = 0xa0;
+        if (c == 0xed) hi = 0x9f;
+      } else if (c >= 0xf0 && c <= 0xf4) {
+        len = 4;
+        if (c == 0xf0) lo = 0x90;
+        if (c == 0xf4) hi = 0x8f;
+      } else {
+        ok = false;
+      }
+      for (std::size_t k = 1; ok && k < len; ++k) {
+        if (i + k >= text.size()) {
+          ok = false;
+          break;
+        }
+        const auto d = static_cast<unsigned char>(text[i + k]);
+        ok = (k == 1) ? (d >= lo && d <= hi) : (d >= 0x80 && d <= 0xbf);
+      }
+    }
+    if (!ok) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      Throw(MakeMark(line, column), std::string("binary data: byte ") + hex +
+                                        " is not text (allowed: UTF-8 YAML text)");
+    }
+    i += len;
+    ++column;
+  }
+}
+
+// First pass over the event stream: limits nesting before the node builder's recursion
+// can go deep, and refuses aliases (whose re-use could multiply the work).
+class GuardHandler : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    Throw(mark, "scenario: aliases (*name) are not supported (allowed: write the value out)");
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Push(mark);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Push(mark);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  void Push(const YAML::Mark& mark) {
+    if (++depth_ > kMaxScenarioDepth) {
+      Throw(mark, "scenario: nesting deeper than " + std::to_string(kMaxScenarioDepth) +
+                      " levels (allowed: at most " + std::to_string(kMaxScenarioDepth) + ")");
+    }
+  }
+  int depth_ = 0;
+};
+
+/// Parses one YAML document; throws LoadError for anything not a single, sane document.
+YAML::Node ParseYaml(std::string_view text) {
+  if (text.size() > kMaxScenarioBytes) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%.1f", static_cast<double>(text.size()) / 1048576.0);
+    Throw(MakeMark(0, 0), std::string("scenario: file is ") + size +
+                              " MiB (allowed: at most 16 MiB)");
+  }
+  CheckText(text);
+  const std::string owned(text);
+  try {
+    std::istringstream stream(owned);
+    YAML::Parser parser(stream);
+    GuardHandler guard;
+    if (!parser.HandleNextDocument(guard)) {
+      Throw(MakeMark(0, 0), "scenario: empty file (allowed: a map of scenario keys, see "
+                            "scenarios/README.md)");
+    }
+    struct SecondDoc : GuardHandler {
+      void OnDocumentStart(const YAML::Mark& mark) override {
+        Throw(mark, "scenario: a second YAML document (allowed: one document per file)");
+      }
+    } second;
+    parser.HandleNextDocument(second);
+    return YAML::Load(owned);
+  } catch (const YAML::Exception& e) {
+    Throw(e.mark.is_null() ? MakeMark(0, 0) : e.mark, "scenario: YAML syntax error: " + e.msg);
+  }
+}
+
+std::string Location(const std::string& source, const YAML::Mark& mark) {
+  const int line = mark.is_null() ? 1 : mark.line + 1;
+  const int column = mark.is_null() ? 1 : mark.column + 1;
+  return source + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+/// The mark of `message`'s key path, or of the nearest enclosing key that has one.
+YAML::Mark FindMark(const std::map<std::string, YAML::Mark>& marks, const std::string& message,
+                    const YAML::Mark& fallback) {
+  std::string path = message.substr(0, message.find(": "));
+  while (!path.empty()) {
+    if (auto it = marks.find(path); it != marks.end()) return it->second;
+    const std::size_t cut = path.back() == ']' ? path.rfind('[') : path.rfind('.');
+    if (cut == std::string::npos) break;
+    path.erase(cut);
+  }
+  return fallback;
+}
+
+bool LoadText(std::string_view yaml, const std::string& source, Scenario* out,
+              std::string* error) {
+  Scenario s;
+  s.source = source;
+  Loader loader(&s, /*file_mode=*/true);
+  const YAML::Mark top = MakeMark(0, 0);
+  try {
+    const YAML::Node root = ParseYaml(yaml);
+    if (!root.IsMap()) {
+      Throw(MarkOf(root, top), "scenario: must be a map of scenario keys (name, goal, world, "
+                               "...), got " + Describe(root));
+    }
+    loader.Map(root, "", top);
+    std::string why;
+    if (!internal::CheckPlannerName(s.planner, "planner", &why)) {
+      Throw(FindMark(loader.marks, why, top), why);
+    }
+    if (!s.Validate(&why)) Throw(FindMark(loader.marks, why, top), why);
+  } catch (const LoadError& e) {
+    if (error) *error = Location(source, e.mark) + ": " + e.message;
+    return false;
+  }
+  *out = std::move(s);
+  return true;
+}
+
+// ---- Writing -------------------------------------------------------------------------
+
+std::string Quote(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string PointText(const Vec2& p) {
+  std::string s = "[";  // built by appends: GCC 12 warns falsely on "[" + string
+  s += FormatNumber(p.x());
+  s += ", ";
+  s += FormatNumber(p.y());
+  s += "]";
+  return s;
+}
+
+std::string PointsText(const std::vector<Vec2>& pts) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < pts.size(); ++i) s += (i ? ", " : "") + PointText(pts[i]);
+  return s + "]";
+}
+
+std::string ObstacleText(const Obstacle& o) {
+  if (const auto* w = std::get_if<Wall>(&o)) {
+    return "{type: wall, points: " + PointsText(w->points) +
+           ", thickness: " + FormatNumber(w->thickness) + "}";
+  }
+  if (const auto* b = std::get_if<Box>(&o)) {
+    return "{type: box, center: " + PointText(b->center) + ", size: " + PointText(b->size) +
+           ", angle: " + FormatNumber(b->angle) + "}";
+  }
+  if (const auto* c = std::get_if<Circle>(&o)) {
+    return "{type: circle, center: " + PointText(c->center) +
+           ", radius: " + FormatNumber(c->radius) + "}";
+  }
+  return "{type: polygon, points: " + PointsText(std::get<Polygon>(o).points) + "}";
+}
+
+/// Lines of the structured keys of one section, indented for it.
+std::string StructuredText(const Scenario& s, const std::string& section) {
+  std::string out;
+  if (section == "world") {
+    if (s.world.bounds) {
+      out += "  bounds: {min: " + PointText(s.world.bounds->first) +
+             ", max: " + PointText(s.world.bounds->second) + "}\n";
+    }
+    out += "  obstacles:";
+    if (s.world.obstacles.empty()) out += " []";
+    out += "\n";
+    for (const Obstacle& o : s.world.obstacles) out += "    - " + ObstacleText(o) + "\n";
+  } else if (section == "robot") {
+    out += "  body_polygon: " + PointsText(s.robot.body_polygon) + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> Split(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t b = 0;
+  while (true) {
+    const std::size_t e = path.find('.', b);
+    out.push_back(path.substr(b, e == std::string::npos ? std::string::npos : e - b));
+    if (e == std::string::npos) return out;
+    b = e + 1;
+  }
+}
+
+/// `dep.w_angle` is short for `planners.dep.w_angle` when `dep` is a planner, not a section.
+std::vector<std::string> CanonicalParts(const std::string& key_path) {
+  std::vector<std::string> parts = Split(key_path);
+  const std::vector<std::string> top = ChildKeys("");
+  if (parts.size() >= 2 && std::find(top.begin(), top.end(), parts[0]) == top.end()) {
+    for (const planners::PlannerInfo& info : planners::AllPlanners()) {
+      if (parts[0] == info.name) {
+        parts.insert(parts.begin(), "planners");
+        break;
+      }
+    }
+  }
+  return parts;
+}
+
+YAML::Node Wrap(const std::vector<std::string>& parts, std::size_t i, const YAML::Node& value) {
+  if (i == parts.size()) return value;
+  YAML::Node map(YAML::NodeType::Map);
+  map[parts[i]] = Wrap(parts, i + 1, value);  // fresh nodes only: yaml-cpp's = rebinds refs
+  return map;
+}
+
+}  // namespace
+
+bool LoadScenarioString(std::string_view yaml, const std::string& source_name, Scenario* out,
+                        std::string* error) {
+  return LoadText(yaml, source_name, out, error);
+}
+
+bool LoadScenarioFile(const std::string& path, Scenario* out, std::string* error) {
+  auto fail = [&](const std::string& what) {
+    if (error) *error = path + ":1:1: scenario: " + what;
+    return false;
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return fail("is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail("cannot open the file (allowed: a readable YAML file)");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > static_cast<std::streamoff>(kMaxScenarioBytes)) {
+    char mib[32];
+    std::snprintf(mib, sizeof mib, "%.1f", static_cast<double>(size) / 1048576.0);
+    return fail(std::string("file is ") + mib + " MiB (allowed: at most 16 MiB)");
+  }
+  in.seekg(0, std::ios::beg);
+  std::string text(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!in) return fail("read error");
+  return LoadText(text, path, out, error);
+}
+
+bool ApplySetting(Scenario* s, const std::string& key_path, const std::string& value,
+                  std::string* error) {
+  const std::string where = "--set " + key_path;
+  const std::vector<std::string> parts = CanonicalParts(key_path);
+  Scenario copy = *s;
+  Loader loader(&copy, /*file_mode=*/false);
+  try {
+    for (const std::string& p : parts) {
+      if (p.empty()) {
+        Throw(YAML::Mark::null_mark(),
+              key_path + ": empty part in the key (allowed: section.key, e.g. lidar.beams)");
+      }
+    }
+    YAML::Node node;  // an empty value is "nothing", which every key rejects
+    if (value.find_first_not_of(" \t") != std::string::npos) {
+      try {
+        node = ParseYaml(value);
+      } catch (LoadError& e) {
+        // The text checks speak of a "scenario"; here it is the value of one key.
+        if (e.message.compare(0, 10, "scenario: ") == 0) {
+          e.message = key_path + ": value: " + e.message.substr(10);
+        }
+        throw;
+      }
+    }
+    loader.Map(Wrap(parts, 0, node), "", YAML::Mark::null_mark());
+    std::string why;
+    if (parts[0] == "planners") {
+      for (const auto& [name, params] : copy.planner_params) {
+        if (!internal::CheckPlannerParams(name, params, &why)) Throw(YAML::Mark::null_mark(), why);
+      }
+    }
+    if (parts.size() == 1 && parts[0] == "planner" &&
+        !internal::CheckPlannerName(copy.planner, "planner", &why)) {
+      Throw(YAML::Mark::null_mark(), why);
+    }
+  } catch (const LoadError& e) {
+    if (error) *error = where + ": " + e.message;
+    return false;
+  }
+  *s = std::move(copy);
+  return true;
+}
+
+bool ApplySettings(Scenario* s, std::span<const std::string> assignments, std::string* error) {
+  Scenario copy = *s;
+  std::vector<std::string> keys;
+  for (const std::string& a : assignments) {
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      if (error) *error = "--set " + a + ": must be key=value (e.g. lidar.beams=180)";
+      return false;
+    }
+    keys.push_back(a.substr(0, eq));
+    if (!ApplySetting(&copy, keys.back(), a.substr(eq + 1), error)) return false;
+  }
+  std::string why;
+  if (!copy.Validate(&why)) {
+    // Blame the last --set whose key the message is about (or that encloses it).
+    const std::string path = why.substr(0, why.find(": "));
+    std::string blamed;
+    for (const std::string& k : keys) {
+      std::string canonical;
+      for (const std::string& p : CanonicalParts(k)) canonical += (canonical.empty() ? "" : ".") + p;
+      if (path == canonical || path.compare(0, canonical.size() + 1, canonical + ".") == 0 ||
+          path.compare(0, canonical.size() + 1, canonical + "[") == 0) {
+        blamed = k;
+      }
+    }
+    if (error) *error = (blamed.empty() ? std::string("--set") : "--set " + blamed) + ": " + why;
+    return false;
+  }
+  *s = std::move(copy);
+  return true;
+}
+
+std::string WriteScenarioYaml(const Scenario& s) {
+  std::string out = "# Written by depbench; every key with its effective value.\n";
+  std::vector<std::string> open;  // the maps the last key was written in
+  std::string section;
+  auto close_section = [&]() {
+    if (!section.empty()) out += StructuredText(s, section);
+  };
+  for (const Field& f : internal::Fields()) {
+    const std::string text = internal::ValueText(f, s);
+    if (text.empty() && std::holds_alternative<std::optional<double>*>(internal::ConstRef(f, s))) {
+      continue;  // absent optional: absent in the file too
+    }
+    const std::vector<std::string> parts = Split(f.path);
+    const std::string sec = parts.size() > 1 ? parts[0] : "";
+    if (sec != section) {
+      close_section();
+      section = sec;
+    }
+    std::size_t common = 0;
+    while (common < open.size() && common + 1 < parts.size() && open[common] == parts[common]) {
+      ++common;
+    }
+    open.resize(common);
+    for (std::size_t i = common; i + 1 < parts.size(); ++i) {
+      out += std::string(2 * i, ' ') + parts[i] + ":\n";
+      open.push_back(parts[i]);
+    }
+    const bool quoted = std::holds_alternative<std::string*>(internal::ConstRef(f, s));
+    out += std::string(2 * (parts.size() - 1), ' ') + parts.back() + ": " +
+           (quoted ? Quote(text) : text) + "\n";
+  }
+  close_section();
+  if (!s.planner_params.empty()) {
+    out += "planners:\n";
+    for (const auto& [name, params] : s.planner_params) {
+      out += "  " + name + ":";
+      out += params.empty() ? " {}\n" : "\n";
+      for (const auto& [key, value] : params) {
+        out += "    " + key + ": " + FormatNumber(value) + "\n";
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<ScenarioKeyInfo> ScenarioKeys() {
+  const Scenario defaults;
+  std::vector<ScenarioKeyInfo> out;
+  for (const Field& f : internal::Fields()) {
+    std::string def = internal::ValueText(f, defaults);
+    if (kRequired.count(f.path)) {
+      const std::string path = f.path;
+      const std::string parent = path.substr(0, path.find('.'));
+      // start.x: required only once a start map is written at all.
+      def = (parent == path || kRequired.count(parent)) ? "required"
+                                                          : def + ", required in `" + parent + "`";
+    }
+    out.push_back({f.path, internal::AllowedText(f), f.unit, def, f.doc});
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, ScenarioScalar>> ScenarioScalars(const Scenario& s) {
+  std::vector<std::pair<std::string, ScenarioScalar>> out;
+  for (const Field& f : internal::Fields()) {
+    const FieldRef r = internal::ConstRef(f, s);
+    ScenarioScalar v;
+    if (const auto* d = std::get_if<double*>(&r)) {
+      v = **d;
+    } else if (const auto* i = std::get_if<int*>(&r)) {
+      v = static_cast<std::int64_t>(**i);
+    } else if (const auto* u = std::get_if<std::uint64_t*>(&r)) {
+      v = **u;
+    } else if (const auto* b = std::get_if<bool*>(&r)) {
+      v = **b;
+    } else if (const auto* o = std::get_if<std::optional<double>*>(&r)) {
+      if ((*o)->has_value()) v = ***o;
+    } else {
+      v = internal::ValueText(f, s);  // strings and enums
+    }
+    out.emplace_back(f.path, std::move(v));
+  }
+  return out;
+}
+
+std::string ScenarioKeysMarkdown() {
+  std::string out;
+  std::string section = "-";
+  for (const ScenarioKeyInfo& k : ScenarioKeys()) {
+    const std::size_t dot = k.path.find('.');
+    const std::string sec = dot == std::string::npos ? "" : k.path.substr(0, dot);
+    if (sec != section) {
+      section = sec;
+      out += "\n#### " + (sec.empty() ? std::string("Top level") : "`" + sec + "`") + "\n\n";
+      out += "| Key | Allowed | Unit | Default | Meaning |\n|---|---|---|---|---|\n";
+    }
+    std::string def = k.default_value.empty() ? "absent" : k.default_value;
+    if (def != "required" && def != "absent") {
+      const std::size_t comma = def.find(',');
+      def = "`" + def.substr(0, comma) + "`" + (comma == std::string::npos ? "" : def.substr(comma));
+    }
+    out += "| `" + k.path + "` | " + k.allowed + " | " + k.unit + " | " + def + " | " + k.doc +
+           " |\n";
+  }
+  return out;
+}
+
+}  // namespace depbench::sim

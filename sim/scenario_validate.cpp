@@ -1,0 +1,387 @@
+// Scenario::Validate: every range (from the key table) and the geometry. Each message starts
+// with the key path it is about, so the loader can prefix the file position of that key.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "planners/registry.h"
+#include "sim/internal/scenario_keys.h"
+#include "sim/scenario.h"
+
+namespace depbench::sim {
+namespace {
+
+using Poly = std::vector<Vec2>;
+
+constexpr double kPi = 3.14159265358979323846;
+// Box2D welds polygon vertices closer than half its linear slop (0.005 m) and drops collinear
+// ones, so such a polygon would not be the one written in the file: refuse it instead.
+constexpr double kMinVertexSpacing = 0.005;  // m, b2_linearSlop
+constexpr double kMinArea = 1e-9;            // m^2
+// Box2D polygons carry a skin of b2_polygonRadius = 0.01 m each, so two polygons touch once
+// they are 0.02 m apart. A start pose closer than that begins the run in contact.
+constexpr double kMinStartClearance = 0.02;  // m
+
+std::string Num(double v) { return internal::FormatNumber(v); }
+
+std::string Fmt3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+std::string Idx(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double SignedArea(const Poly& p) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) a += Cross(p[i], p[(i + 1) % p.size()]);
+  return 0.5 * a;
+}
+
+bool Fail(std::string* error, std::string message) {
+  if (error) *error = std::move(message);
+  return false;
+}
+
+bool CheckFinite(const Vec2& v, const std::string& path, std::string* error) {
+  if (planners::IsFinite(v)) return true;
+  return Fail(error, path + ": must be a finite point [x, y] in m, got [" + Num(v.x()) + ", " +
+                         Num(v.y()) + "]");
+}
+
+/// Convex, 3..8 vertices, vertices apart, not degenerate, simple; either winding unless
+/// `require_ccw`.
+bool CheckConvexPolygon(const Poly& p, const std::string& path, bool require_ccw,
+                        std::string* error) {
+  if (p.size() < 3 || p.size() > 8) {
+    return Fail(error, path + ": a polygon needs 3 to 8 vertices (Box2D's limit), got " +
+                           std::to_string(p.size()));
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!CheckFinite(p[i], Idx(path, i), error)) return false;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t j = (i + 1) % p.size();
+    const double d = (p[j] - p[i]).norm();
+    if (d < kMinVertexSpacing) {
+      return Fail(error, Idx(path, j) + ": vertex is " + Fmt3(d) + " m from vertex " +
+                             std::to_string(i) + " (allowed: at least 0.005 m apart)");
+    }
+  }
+  const double area = SignedArea(p);
+  if (std::abs(area) <= kMinArea) {
+    return Fail(error, path + ": degenerate polygon, area " + Num(std::abs(area)) +
+                           " m^2 (allowed: area > 1e-9 m^2)");
+  }
+  const double sign = area > 0.0 ? 1.0 : -1.0;
+  double turning = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 e1 = p[(i + 1) % p.size()] - p[i];
+    const Vec2 e2 = p[(i + 2) % p.size()] - p[(i + 1) % p.size()];
+    const double c = Cross(e1, e2);
+    if (sign * c <= 1e-12 * e1.norm() * e2.norm()) {
+      return Fail(error, Idx(path, (i + 1) % p.size()) +
+                             ": polygon is not strictly convex at this vertex (allowed: convex, "
+                             "no three consecutive vertices on a line)");
+    }
+    turning += std::atan2(c, e1.dot(e2));
+  }
+  if (std::abs(turning) > 3.0 * kPi) {  // a convex simple polygon turns by exactly 2 pi
+    return Fail(error, path + ": polygon crosses itself (allowed: a simple convex polygon)");
+  }
+  if (require_ccw && area < 0.0) {
+    return Fail(error, path + ": vertices must be counter-clockwise, got clockwise");
+  }
+  return true;
+}
+
+Poly Ccw(Poly p) {
+  if (SignedArea(p) < 0.0) std::reverse(p.begin(), p.end());
+  return p;
+}
+
+Poly BoxPoly(const Box& b) {
+  const double c = std::cos(b.angle), s = std::sin(b.angle);
+  const double hx = 0.5 * b.size.x(), hy = 0.5 * b.size.y();
+  Poly out;
+  for (const Vec2& l : {Vec2(-hx, -hy), Vec2(hx, -hy), Vec2(hx, hy), Vec2(-hx, hy)}) {
+    out.push_back(b.center + Vec2(c * l.x() - s * l.y(), s * l.x() + c * l.y()));
+  }
+  return out;
+}
+
+/// The segment a-b as a rectangle `thickness` wide, CCW (no end caps).
+Poly SegmentPoly(const Vec2& a, const Vec2& b, double thickness) {
+  const Vec2 d = (b - a).normalized();
+  const Vec2 n = Vec2(-d.y(), d.x()) * (0.5 * thickness);
+  return {a - n, b - n, b + n, a + n};
+}
+
+double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// Largest signed distance of `p` outside the edges of CCW polygon `poly` (< 0: inside).
+double EdgeSeparation(const Poly& poly, const Vec2& p) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+    const Vec2 n = Vec2(e.y(), -e.x()).normalized();  // outward for CCW
+    best = std::max(best, n.dot(p - poly[i]));
+  }
+  return best;
+}
+
+/// Gap between two convex CCW polygons: their distance when apart, <= 0 when they touch or
+/// overlap (separating-axis test over both polygons' edge normals).
+double PolyGap(const Poly& a, const Poly& b) {
+  double sep = -std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    const Poly& p = pass == 0 ? a : b;
+    const Poly& q = pass == 0 ? b : a;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec2 e = p[(i + 1) % p.size()] - p[i];
+      const Vec2 n = Vec2(e.y(), -e.x()).normalized();
+      double m = std::numeric_limits<double>::infinity();
+      for (const Vec2& v : q) m = std::min(m, n.dot(v - p[i]));
+      sep = std::max(sep, m);
+    }
+  }
+  if (sep <= 0.0) return sep;
+  // Apart: the closest pair is a vertex of one against an edge of the other.
+  double d = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    const Poly& p = pass == 0 ? a : b;
+    const Poly& q = pass == 0 ? b : a;
+    for (const Vec2& v : q) {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        d = std::min(d, PointSegmentDistance(v, p[i], p[(i + 1) % p.size()]));
+      }
+    }
+  }
+  return d;
+}
+
+double CircleGap(const Poly& p, const Vec2& c, double r) {
+  const double sep = EdgeSeparation(p, c);
+  if (sep <= 0.0) return sep - r;  // centre inside the polygon
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    d = std::min(d, PointSegmentDistance(c, p[i], p[(i + 1) % p.size()]));
+  }
+  return d - r;
+}
+
+bool CheckObstacle(const Obstacle& o, const std::string& path, std::string* error) {
+  if (const auto* w = std::get_if<Wall>(&o)) {
+    if (w->points.size() < 2) {
+      return Fail(error, path + ".points: a wall needs at least 2 points, got " +
+                             std::to_string(w->points.size()));
+    }
+    for (std::size_t i = 0; i < w->points.size(); ++i) {
+      if (!CheckFinite(w->points[i], Idx(path + ".points", i), error)) return false;
+    }
+    for (std::size_t i = 1; i < w->points.size(); ++i) {
+      const double len = (w->points[i] - w->points[i - 1]).norm();
+      if (len < kMinVertexSpacing) {
+        return Fail(error, Idx(path + ".points", i) + ": zero-length wall segment, " + Fmt3(len) +
+                               " m from point " + std::to_string(i - 1) +
+                               " (allowed: segments at least 0.005 m long)");
+      }
+    }
+    if (!std::isfinite(w->thickness) || !(w->thickness > 0.0) || w->thickness > 100.0) {
+      return Fail(error, path + ".thickness: must be a number in (0, 100] m, got " +
+                             Num(w->thickness));
+    }
+  } else if (const auto* b = std::get_if<Box>(&o)) {
+    if (!CheckFinite(b->center, path + ".center", error)) return false;
+    if (!planners::IsFinite(b->size) || !(b->size.x() > 0.0) || !(b->size.y() > 0.0)) {
+      return Fail(error, path + ".size: must be two finite sizes > 0 m [sx, sy], got [" +
+                             Num(b->size.x()) + ", " + Num(b->size.y()) + "]");
+    }
+    if (!std::isfinite(b->angle)) {
+      return Fail(error, path + ".angle: must be a finite number (rad), got " + Num(b->angle));
+    }
+  } else if (const auto* c = std::get_if<Circle>(&o)) {
+    if (!CheckFinite(c->center, path + ".center", error)) return false;
+    if (!std::isfinite(c->radius) || !(c->radius > 0.0)) {
+      return Fail(error, path + ".radius: must be a number > 0 m, got " + Num(c->radius));
+    }
+  } else if (const auto* p = std::get_if<Polygon>(&o)) {
+    return CheckConvexPolygon(p->points, path + ".points", false, error);
+  }
+  return true;
+}
+
+/// Smallest gap between the placed body and obstacle `o` (<= 0: overlap).
+double BodyGap(const Poly& body, const Obstacle& o) {
+  if (const auto* w = std::get_if<Wall>(&o)) {
+    double g = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < w->points.size(); ++i) {
+      g = std::min(g, PolyGap(body, SegmentPoly(w->points[i - 1], w->points[i], w->thickness)));
+    }
+    return g;
+  }
+  if (const auto* b = std::get_if<Box>(&o)) return PolyGap(body, BoxPoly(*b));
+  if (const auto* c = std::get_if<Circle>(&o)) return CircleGap(body, c->center, c->radius);
+  return PolyGap(body, Ccw(std::get<Polygon>(o).points));
+}
+
+bool PointInside(const Vec2& p, const Obstacle& o) {
+  if (const auto* w = std::get_if<Wall>(&o)) {
+    for (std::size_t i = 1; i < w->points.size(); ++i) {
+      if (EdgeSeparation(SegmentPoly(w->points[i - 1], w->points[i], w->thickness), p) < 0.0) {
+        return true;
+      }
+    }
+    return false;
+  }
+  if (const auto* b = std::get_if<Box>(&o)) return EdgeSeparation(BoxPoly(*b), p) < 0.0;
+  if (const auto* c = std::get_if<Circle>(&o)) return (p - c->center).norm() < c->radius;
+  return EdgeSeparation(Ccw(std::get<Polygon>(o).points), p) < 0.0;
+}
+
+bool CheckInside(const Pose2& pose, const char* key, const std::pair<Vec2, Vec2>& bounds,
+                 std::string* error) {
+  const Vec2& lo = bounds.first;
+  const Vec2& hi = bounds.second;
+  if (pose.x >= lo.x() && pose.x <= hi.x() && pose.y >= lo.y() && pose.y <= hi.y()) return true;
+  return Fail(error, std::string(key) + ": (" + Num(pose.x) + ", " + Num(pose.y) +
+                         ") lies outside the world (allowed: x in [" + Num(lo.x()) + ", " +
+                         Num(hi.x()) + "], y in [" + Num(lo.y()) + ", " + Num(hi.y()) +
+                         "], world.bounds or the obstacles' extent)");
+}
+
+}  // namespace
+
+namespace internal {
+
+bool CheckPlannerParams(const std::string& name, const planners::ParamMap& params,
+                        std::string* error) {
+  const std::string path = "planners." + name;
+  if (!internal::CheckPlannerName(name, path, error)) return false;
+  std::string why;
+  for (const auto& [key, value] : params) {
+    if (!std::isfinite(value)) {
+      return Fail(error, path + "." + key + ": must be a finite number, got " + Num(value));
+    }
+    // One parameter at a time, so the message can name the key that is wrong.
+    auto planner = planners::CreatePlanner(name, &why);
+    if (!planner) return Fail(error, path + ": " + why);
+    if (!planner->Configure({{key, value}}, &why)) return Fail(error, path + "." + key + ": " + why);
+  }
+  auto planner = planners::CreatePlanner(name, &why);
+  if (!planner) return Fail(error, path + ": " + why);
+  if (!planner->Configure(params, &why)) return Fail(error, path + ": " + why);
+  return true;
+}
+
+}  // namespace internal
+
+bool Scenario::Validate(std::string* error) const {
+  for (const internal::Field& f : internal::Fields()) {
+    if (!internal::CheckField(f, *this, error)) return false;
+  }
+  if (!name.empty()) {
+    bool ok = name.size() <= 100;
+    for (const char c : name) {
+      ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '_' || c == '.' || c == '-');
+    }
+    if (!ok) {
+      return Fail(error, "name: must be 1 to 100 of A-Z a-z 0-9 _ . - (it names output "
+                         "folders), got '" + name + "'");
+    }
+  }
+
+  // Keys that depend on each other.
+  if (!(lidar.range_max > lidar.range_min)) {
+    return Fail(error, "lidar.range_max: must be greater than lidar.range_min (" +
+                           Num(lidar.range_min) + " m), got " + Num(lidar.range_max));
+  }
+  const double physics_hz = 1.0 / physics.dt;
+  if (controller.rate_hz * physics.dt > 1.0 + 1e-9) {
+    return Fail(error, "controller.rate_hz: must be at most the physics rate 1/physics.dt = " +
+                           Num(physics_hz) + " Hz, got " + Num(controller.rate_hz));
+  }
+  if (odometry.rate_hz * physics.dt > 1.0 + 1e-9) {
+    return Fail(error, "odometry.rate_hz: must be at most the physics rate 1/physics.dt = " +
+                           Num(physics_hz) + " Hz, got " + Num(odometry.rate_hz));
+  }
+  if (controller.v_com > robot.wheel_max_speed) {
+    return Fail(error, "controller.v_com: must be at most robot.wheel_max_speed (" +
+                           Num(robot.wheel_max_speed) + " rad/s), got " + Num(controller.v_com));
+  }
+  std::string why;
+  if (!controller.Validate(&why)) {
+    // PdConfig says "controller.kp must be ..."; keep the key path first, then a colon.
+    const std::size_t space = why.find(' ');
+    if (space != std::string::npos && why.compare(0, 11, "controller.") == 0 &&
+        why[space - 1] != ':') {
+      why.insert(space, ":");
+    }
+    return Fail(error, why);
+  }
+
+  // World.
+  if (world.bounds) {
+    const auto& [lo, hi] = *world.bounds;
+    if (!CheckFinite(lo, "world.bounds.min", error)) return false;
+    if (!CheckFinite(hi, "world.bounds.max", error)) return false;
+    if (!(lo.x() < hi.x()) || !(lo.y() < hi.y())) {
+      return Fail(error, "world.bounds: min must be below max in x and in y, got min [" +
+                             Num(lo.x()) + ", " + Num(lo.y()) + "], max [" + Num(hi.x()) + ", " +
+                             Num(hi.y()) + "]");
+    }
+  }
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    if (!CheckObstacle(world.obstacles[i], Idx("world.obstacles", i), error)) return false;
+  }
+  if (!robot.body_polygon.empty() &&
+      !CheckConvexPolygon(robot.body_polygon, "robot.body_polygon", true, error)) {
+    return false;
+  }
+  for (const auto& [planner_name, params] : planner_params) {
+    if (!internal::CheckPlannerParams(planner_name, params, error)) return false;
+  }
+
+  // Start and goal.
+  const auto bounds = WorldBounds(*this);
+  if (!CheckInside(start, "start", bounds, error)) return false;
+  if (!CheckInside(goal, "goal", bounds, error)) return false;
+  Poly body;
+  for (const Vec2& p : BodyPolygon(robot)) body.push_back(planners::ToParent(start, p));
+  body = Ccw(body);
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    const double gap = BodyGap(body, world.obstacles[i]);
+    if (gap <= 0.0) {
+      return Fail(error, Idx("world.obstacles", i) +
+                             ": overlaps the robot at the start pose (allowed: at least 0.02 m "
+                             "clearance)");
+    }
+    if (gap < kMinStartClearance) {
+      return Fail(error, Idx("world.obstacles", i) + ": is " + Fmt3(gap) +
+                             " m from the robot at the start pose (allowed: at least 0.02 m, "
+                             "below which Box2D already reports a contact)");
+    }
+  }
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
+    if (PointInside(goal.position(), world.obstacles[i])) {
+      return Fail(error, "goal: (" + Num(goal.x) + ", " + Num(goal.y) + ") lies inside " +
+                             Idx("world.obstacles", i) + " (allowed: a point in free space)");
+    }
+  }
+  return true;
+}
+
+}  // namespace depbench::sim
