@@ -1,0 +1,56 @@
+// The RPLIDAR-A1-like scanner (docs/simulator.md, "LiDAR").
+#pragma once
+
+#include <cstdint>
+
+#include <box2d/box2d.h>
+
+#include "planners/scan.h"
+#include "sim/rng.h"
+#include "sim/scenario.h"
+
+namespace depbench::sim::internal {
+
+/// Casts the beams of consecutive revolutions as simulated time passes. Revolution k spans
+/// [k T, (k + 1) T) with T = 1 / rate_hz. Rotating: beam i of revolution k is taken at
+/// (k + (i + 0.5) / N) T, the middle of its 1/N share of the turn. Not rotating: all beams of
+/// revolution k at (k + 1) T. Two scan buffers: beams fill one while the other holds the
+/// last complete revolution; they swap when a revolution completes (no allocation).
+class Lidar {
+ public:
+  Lidar(const LidarConfig& config, const Pose2& mount, std::uint64_t seed, const b2World* world,
+        const b2Body* robot);
+
+  /// Casts every beam due in (t0, t1], each from the sensor pose at its own time: the
+  /// robot pose is interpolated linearly between `robot0` at t0 and `robot1` at t1 (theta
+  /// unwrapped, as Box2D keeps it), which is exact to first order in the step.
+  void Advance(double t0, const Pose2& robot0, double t1, const Pose2& robot1);
+
+  bool scan_ready() const { return ready_; }
+  const planners::Scan& Take() {
+    ready_ = false;
+    return published_;
+  }
+  const planners::Scan& latest() const { return published_; }
+
+  /// The range one beam would report from sensor pose `sensor` with beam angle `angle`
+  /// (radians, sensor frame), noise and dropout included; kNoReturn for nothing in range.
+  double Cast(const Pose2& sensor, double angle);
+
+ private:
+  double BeamTime(std::int64_t beam) const;
+
+  LidarConfig config_;
+  Pose2 mount_;
+  const b2World* world_;
+  const b2Body* robot_;
+  Rng range_rng_;
+  Rng dropout_rng_;
+  std::int64_t next_beam_ = 0;  // beams cast since t = 0 (revolution = next_beam_ / N)
+  double beam_period_;          // s, T / N
+  planners::Scan building_;
+  planners::Scan published_;
+  bool ready_ = false;
+};
+
+}  // namespace depbench::sim::internal

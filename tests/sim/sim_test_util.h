@@ -1,0 +1,47 @@
+// Scenarios built in code for the simulator tests (shared by tests/sim/*_test.cpp).
+#pragma once
+
+#include <cmath>
+
+#include "sim/scenario.h"
+#include "sim/simulation.h"
+
+namespace depbench::sim::testing {
+
+/// No obstacles, robot at the origin facing +x, every noise source off, motors that reach
+/// their set-point in one step (so hand-computed kinematics need no ramp).
+inline Scenario QuietScenario(DriveModel drive) {
+  Scenario s;
+  s.name = "test";
+  s.robot.drive = drive;
+  s.robot.wheel_max_accel = 1e6;  // rad/s^2: one 5 ms step reaches any set-point
+  s.lidar.noise_a = 0.0;
+  s.lidar.noise_b = 0.0;
+  s.lidar.dropout = 0.0;
+  s.odometry.tick_noise = 0.0;
+  s.start = Pose2{0.0, 0.0, 0.0};
+  s.goal = Pose2{5.0, 0.0, 0.0};
+  return s;
+}
+
+/// A closed square wall whose inner faces lie `inner_half` metres from `center` on each
+/// side (centre line at inner_half + thickness / 2).
+inline Wall SquareRoom(const Vec2& center, double inner_half, double thickness = 0.1) {
+  const double c = inner_half + 0.5 * thickness;
+  Wall w;
+  w.thickness = thickness;
+  w.points = {center + Vec2(-c, -c), center + Vec2(c, -c), center + Vec2(c, c),
+              center + Vec2(-c, c), center + Vec2(-c, -c)};
+  return w;
+}
+
+inline void RunSteps(Simulation& sim, int steps) {
+  for (int i = 0; i < steps; ++i) sim.Step();
+}
+
+/// Steps for `seconds` of simulated time (rounded to whole steps).
+inline void RunFor(Simulation& sim, const Scenario& s, double seconds) {
+  RunSteps(sim, static_cast<int>(std::lround(seconds / s.physics.dt)));
+}
+
+}  // namespace depbench::sim::testing
