@@ -200,6 +200,11 @@ TEST(VphValleys, DefaultMinimumWidthKeepsAOnePointFiveMetreCorridor) {
   EXPECT_EQ(kept[0], Valley(173, 187));
   EXPECT_EQ(kept[1], Valley(353, 7));
   EXPECT_EQ(ValleyLength(kept[1], 360), 15);
+  // Clipping: the edge beams see the walls at 0.75 / sin(7 deg) = 6.154 m; asin(2 / 6.154)
+  // = 18.96 deg -> 19 beams a side > 15: the valley keeps its centre, 353 + 7 = beam 0.
+  std::vector<double> r;
+  SanitizeRanges(scan, &r);
+  EXPECT_EQ(ClipValley(kept[1], r, 0.5, 1.5, 0.0), Valley(0, 0));
 }
 
 // ---- Step 4: clipping ----
