@@ -252,6 +252,25 @@ std::vector<Vec2> LazyThetaStar(const Grid& grid, const Vec2& start, const Vec2&
     return di == 0 || dj == 0 || (grid.Free(i + di, j) && grid.Free(i, j + dj));
   };
 
+  // Flood fill first: on a disconnected map (the case a clutter generator hits most) this
+  // answers in one pass over the cells, without the search's line-of-sight checks.
+  {
+    std::vector<unsigned char> seen(n, 0);
+    std::vector<std::size_t> queue{s_idx};
+    seen[s_idx] = 1;
+    for (std::size_t head = 0; head < queue.size() && !seen[g_idx]; ++head) {
+      const int i = int(queue[head] % cols), j = int(queue[head] / cols);
+      for (int k = 0; k < 8; ++k) {
+        if (!move_ok(i, j, kDi[k], kDj[k])) continue;
+        const std::size_t nb = grid.Index(i + kDi[k], j + kDj[k]);
+        if (seen[nb]) continue;
+        seen[nb] = 1;
+        queue.push_back(nb);
+      }
+    }
+    if (!seen[g_idx]) return {};
+  }
+
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
   g[s_idx] = 0.0;
   parent[s_idx] = s_idx;

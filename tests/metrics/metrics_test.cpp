@@ -21,12 +21,12 @@ using sim::TrajectorySample;
 constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// An open world 20 m x 20 m around the origin; the default robot (0.8 m wide, body
+// An open world 12 m x 12 m around the origin; the default robot (0.8 m wide, body
 // [-0.15, 0.65] x [-0.4, 0.4] in its frame).
 Scenario OpenWorld(Vec2 goal) {
   Scenario s;
   s.name = "metrics";
-  s.world.bounds = std::pair{Vec2(-10, -10), Vec2(10, 10)};
+  s.world.bounds = std::pair{Vec2(-6, -6), Vec2(6, 6)};
   s.start = Pose2{0, 0, 0};
   s.goal = Pose2{goal.x(), goal.y(), 0};
   return s;
@@ -241,7 +241,7 @@ TEST(RunMetrics, EfficiencyFormula) {
 TEST(RunMetrics, DisconnectedMapHasNoEfficiency) {
   // A wall across the whole world: no path; shortest +inf (null in JSON), efficiency 0.
   Scenario s = OpenWorld(Vec2(4, 0));
-  s.world.obstacles.push_back(sim::Wall{{Vec2(2, -11), Vec2(2, 11)}, 0.2});
+  s.world.obstacles.push_back(sim::Wall{{Vec2(2, -7), Vec2(2, 7)}, 0.2});
   const RunMetrics m = ComputeRunMetrics(s, Record({Sample(0, 0, 0, 0), Sample(1, 1, 0, 0)}));
   EXPECT_EQ(m.shortest_path_m, kInf);
   EXPECT_EQ(m.path_efficiency, 0.0);
