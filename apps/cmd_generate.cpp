@@ -1,0 +1,89 @@
+// `depbench generate FAMILY --set key=value ... --seed N --out FILE.yaml`: one scenario of a
+// family as a scenario file.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "report/atomic_file.h"
+#include "report/suite_families.h"
+#include "sim/scenario_io.h"
+
+namespace depbench::apps {
+namespace {
+
+struct GenerateArgs {
+  std::string family;
+  std::vector<std::string> settings;
+  std::uint64_t seed = 1;
+  std::string out;
+  bool force = false;
+};
+
+int Generate(const GenerateArgs& args) {
+  std::vector<report::FamilyParamInfo> infos;
+  std::string error;
+  if (!report::FamilyParams(args.family, &infos, &error)) return BadInput(error);
+  planners::ParamMap params;
+  for (const std::string& s : args.settings) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      return BadInput("--set " + s + ": expected key=value, e.g. --set width=1.8");
+    }
+    const std::string key = s.substr(0, eq), value = s.substr(eq + 1);
+    double v = 0.0;
+    try {
+      std::size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      return BadInput("--set " + key + ": expected a number, got '" + value + "'");
+    }
+    if (params.count(key)) return BadInput("--set " + key + ": given twice");
+    params[key] = v;
+  }
+  sim::Scenario scenario;
+  if (!report::BuildFamily(args.family, params, args.seed, &scenario, &error)) {
+    return BadInput("--set: " + error);
+  }
+  std::error_code ec;
+  if (std::filesystem::exists(args.out, ec) && !args.force) {
+    return BadInput(args.out + ": exists; pass --force to overwrite it");
+  }
+  const std::string yaml = sim::WriteScenarioYaml(scenario);
+  if (!report::WriteFileAtomic(args.out, yaml, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;
+  }
+  std::cout << args.family << " (seed " << args.seed << ") -> " << args.out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddGenerateCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<GenerateArgs>();
+  std::string help =
+      "Write one scenario of a family (clutter, l_corridor, u_shape) as a scenario file. "
+      "Parameters (metres, seconds) and defaults:";
+  for (const std::string& f : report::FamilyNames()) {
+    std::vector<report::FamilyParamInfo> infos;
+    report::FamilyParams(f, &infos, nullptr);
+    help += "\n  " + f + ":";
+    for (const report::FamilyParamInfo& i : infos) {
+      std::ostringstream v;
+      v << i.default_value;
+      help += " " + i.name + "=" + v.str();
+    }
+  }
+  help += "\nSee docs/suites.md.";
+  CLI::App* cmd = app.add_subcommand("generate", help);
+  cmd->add_option("family", args->family, "clutter, l_corridor or u_shape")->required();
+  cmd->add_option("--set", args->settings, "A family parameter, key=value (repeatable)")->take_all();
+  cmd->add_option("--seed", args->seed, "Seed (the clutter layout; the scenario's seed). Default 1");
+  cmd->add_option("--out,-o", args->out, "Scenario file to write")->required();
+  cmd->add_flag("--force", args->force, "Overwrite an existing file");
+  cmd->callback([args, exit_code] { *exit_code = Generate(*args); });
+}
+
+}  // namespace depbench::apps

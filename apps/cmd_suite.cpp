@@ -1,0 +1,200 @@
+// `depbench suite SUITE.yaml [-j N] [--out DIR] [--resume] [--force]`: many runs, one summary.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "apps/commands.h"
+#include "apps/run_support.h"
+#include "report/atomic_file.h"
+#include "report/plot/plot.h"
+#include "report/run_json.h"
+#include "report/suite_io.h"
+#include "report/suite_runner.h"
+#include "report/suite_summary.h"
+
+namespace depbench::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SuiteArgs {
+  std::string suite;
+  int jobs = 0;
+  std::string out;
+  bool resume = false;
+  bool force = false;
+  bool no_png = false;
+};
+
+std::string Clock(double s) {
+  const long t = std::lround(std::max(0.0, s));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%02ld:%02ld", t / 60, t % 60);
+  return buf;
+}
+
+// A progress bar redrawn in place on a terminal; otherwise a plain line every 5 %.
+class Progress {
+ public:
+  Progress() : tty_(::isatty(::fileno(stderr)) != 0) {}
+  void Update(const report::SuiteProgress& p) {
+    const int ran = p.done - p.skipped;
+    const double left = ran > 0 ? p.elapsed_s / ran * (p.total - p.done) : 0.0;
+    const std::string stats = std::to_string(p.done) + "/" + std::to_string(p.total) + " runs, " +
+                              std::to_string(p.successes) + " success, " +
+                              std::to_string(p.errors) + " error, " + Clock(p.elapsed_s) +
+                              " elapsed, ~" + Clock(left) + " left";
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int filled = p.total > 0 ? kWidth * p.done / p.total : kWidth;
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(kWidth, '.');
+      std::fprintf(stderr, "\r[%s] %s\033[K", bar.c_str(), stats.c_str());
+      if (p.done == p.total) std::fprintf(stderr, "\n");
+    } else {
+      const int step = p.total > 0 ? 20 * p.done / p.total : 20;
+      if (step > last_step_ || p.done == p.total) {
+        if (p.done == p.total && last_step_ == 20) return;
+        last_step_ = step;
+        std::fprintf(stderr, "suite: %s\n", stats.c_str());
+      }
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  bool tty_;
+  int last_step_ = -1;
+};
+
+// One comparison picture per scenario from trial 0 of every label. Failures are warnings:
+// the numbers are the result, the pictures an aid.
+std::vector<report::ReportPicture> DrawPictures(const std::string& out, const nlohmann::json& summary) {
+  std::vector<report::ReportPicture> pictures;
+  std::map<std::string, std::vector<std::string>> labels;  // scenario -> labels (sorted)
+  for (const auto& g : summary["groups"]) {
+    labels[g["scenario"].get<std::string>()].push_back(g["planner"].get<std::string>());
+  }
+  for (const auto& [scenario_name, list] : labels) {
+    std::vector<sim::RunRecord> records(list.size());
+    sim::Scenario scenario;
+    std::string error;
+    bool ok = true;
+    for (std::size_t i = 0; i < list.size() && ok; ++i) {
+      sim::Scenario s;
+      const std::string path =
+          (fs::path(out) / "runs" / list[i] / scenario_name / "trial_0" / "run.json").string();
+      ok = report::ReadRunDirectory(path, &s, &records[i], &error);
+      if (ok && i == 0) scenario = s;
+      if (ok) records[i].planner = list[i];  // panel titles show the label
+    }
+    std::vector<const sim::RunRecord*> runs;
+    for (const sim::RunRecord& r : records) runs.push_back(&r);
+    std::vector<unsigned char> png;
+    const std::string rel = "pictures/" + scenario_name + ".png";
+    report::PlotOptions options;
+    options.title = scenario_name + ": trial 0 of each planner";
+    std::error_code ec;
+    fs::create_directories(fs::path(out) / "pictures", ec);
+    if (ok) ok = report::RenderComparisonPng(scenario, runs, options, &png, &error);
+    if (ok) ok = report::WritePngFile((fs::path(out) / rel).string(), png, &error);
+    if (!ok) {
+      std::cerr << "depbench: warning: no picture for " << scenario_name << ": " << error << "\n";
+      continue;
+    }
+    pictures.push_back({scenario_name, rel});
+  }
+  return pictures;
+}
+
+int RunSuiteCommand(const SuiteArgs& args) {
+  report::Suite suite;
+  std::string error;
+  if (!report::LoadSuiteFile(args.suite, &suite, &error)) return BadInput(error);
+  if (args.resume && args.force) return BadInput("--resume and --force exclude each other");
+  const std::string out = args.out.empty() ? ("out/suites/" + suite.name) : args.out;
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec)) return BadInput(out + ": exists and is not a folder");
+    if (!fs::is_empty(out, ec) && !args.resume && !args.force) {
+      return BadInput(out + ": folder is not empty; pass --resume to continue the suite in it, "
+                            "--force to start it again, or choose another --out");
+    }
+  }
+  std::vector<report::SuiteInstance> instances;
+  if (!report::BuildInstances(suite, &instances, &error)) return BadInput(error);
+  if (args.force) {
+    // Start again: old run files would otherwise be summarised with the new ones.
+    for (const char* name : {"runs", "pictures"}) fs::remove_all(fs::path(out) / name, ec);
+    for (const char* name : {"summary.json", "summary.md", "summary.csv", "report.html"}) {
+      fs::remove(fs::path(out) / name, ec);
+    }
+  }
+  report::SuiteRunOptions options;
+  options.out_dir = out;
+  options.threads = args.jobs > 0 ? args.jobs
+                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  options.resume = args.resume;
+  Progress progress;
+  options.on_progress = [&progress](const report::SuiteProgress& p) { progress.Update(p); };
+  std::cerr << "suite " << suite.name << ": " << suite.planners.size() << " planner(s) x "
+            << instances.size() << " scenario trial(s) on " << options.threads << " thread(s) -> "
+            << out << "\n";
+  report::SuiteProgress final_progress;
+  if (!report::RunSuite(suite, instances, options, &final_progress, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;  // I/O failure
+  }
+  nlohmann::json summary;
+  if (!report::SummarizeRuns(out, suite.name, &summary, &error) ||
+      !report::WriteSummaryFiles(out, summary, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;
+  }
+  std::vector<report::ReportPicture> pictures;
+  if (!args.no_png) pictures = DrawPictures(out, summary);
+  const std::string html = (fs::path(out) / "report.html").string();
+  if (!report::WriteFileAtomic(html, report::SuiteReportHtml(summary, pictures), &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;
+  }
+  std::printf("%-14s %-16s %5s %8s %17s %10s\n", "planner", "scenario", "n", "success",
+              "rate [Wilson 95%]", "median_t_s");
+  for (const auto& g : summary["groups"]) {
+    const auto& t = g["time_s"]["median"];
+    std::printf("%-14s %-16s %5d %8d  %.2f [%.2f, %.2f] %10s\n",
+                g["planner"].get<std::string>().c_str(), g["scenario"].get<std::string>().c_str(),
+                g["n"].get<int>(), g["successes"].get<int>(), g["success_rate"].get<double>(),
+                g["wilson_low"].get<double>(), g["wilson_high"].get<double>(),
+                t.is_number() ? std::to_string(t.get<double>()).c_str() : "-");
+  }
+  std::cout << "summary: " << (fs::path(out) / "summary.json").string() << "\nreport: " << html
+            << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSuiteCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<SuiteArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "suite",
+      "Run every planner of a suite file on every scenario and trial (see docs/suites.md). "
+      "Writes DIR/runs/<label>/<scenario>/trial_<k>.json (atomically), DIR/summary.json, "
+      "summary.md, summary.csv, pictures/ and report.html. Results do not depend on -j. Exit 0 "
+      "when the suite completed, whatever the outcomes; 2 on bad input.");
+  cmd->add_option("suite", args->suite, "Suite YAML file (scenarios/suites/*.yaml)")->required();
+  cmd->add_option("-j,--jobs", args->jobs, "Threads (default: the number of cores)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out,-o", args->out, "Output folder (default: out/suites/<suite name>)");
+  cmd->add_flag("--resume", args->resume, "Continue in a non-empty DIR, skipping runs already written");
+  cmd->add_flag("--force", args->force, "Delete DIR's earlier results and start again");
+  cmd->add_flag("--no-png", args->no_png, "Do not draw the comparison pictures");
+  cmd->callback([args, exit_code] { *exit_code = RunSuiteCommand(*args); });
+}
+
+}  // namespace depbench::apps

@@ -1,0 +1,249 @@
+#include "report/gate.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "report/suite_summary.h"
+#include "report/suite_yaml.h"
+
+namespace depbench::report {
+namespace {
+
+using nlohmann::json;
+
+bool Fail(std::string* error, std::string message) {
+  if (error) *error = std::move(message);
+  return false;
+}
+
+bool ParseBaseline(const YAML::Node& root, const std::string& source, Baseline* out,
+                   std::string* error) {
+  if (!yaml::CheckMap(source, root, "", {"groups"}, error)) return false;
+  const YAML::Node groups = root["groups"];
+  if (!groups || !groups.IsSequence() || groups.size() == 0) {
+    return Fail(error, yaml::Error(source, groups ? groups : root, "groups",
+                                   "expected a non-empty list of {planner, scenario, "
+                                   "min_success_rate}"));
+  }
+  Baseline b;
+  b.source = source;
+  std::set<std::pair<std::string, std::string>> seen;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const YAML::Node g = groups[i];
+    const std::string key = "groups[" + std::to_string(i) + "]";
+    if (!yaml::CheckMap(source, g, key,
+                        {"planner", "scenario", "min_success_rate", "max_median_time_s"}, error)) {
+      return false;
+    }
+    BaselineEntry e;
+    e.where = yaml::Where(source, g);
+    for (const char* required : {"planner", "scenario", "min_success_rate"}) {
+      if (!g[required]) {
+        return Fail(error, yaml::Error(source, g, key + "." + required, "missing (required)"));
+      }
+    }
+    if (!yaml::GetString(source, g["planner"], key + ".planner", &e.planner, error) ||
+        !yaml::GetString(source, g["scenario"], key + ".scenario", &e.scenario, error) ||
+        !yaml::GetNumber(source, g["min_success_rate"], key + ".min_success_rate",
+                         &e.min_success_rate, error)) {
+      return false;
+    }
+    if (e.min_success_rate < 0.0 || e.min_success_rate > 1.0) {
+      return Fail(error, yaml::Error(source, g["min_success_rate"], key + ".min_success_rate",
+                                     "must be in [0, 1], got " + g["min_success_rate"].Scalar()));
+    }
+    if (g["max_median_time_s"]) {
+      double t = 0.0;
+      if (!yaml::GetNumber(source, g["max_median_time_s"], key + ".max_median_time_s", &t, error)) {
+        return false;
+      }
+      if (t <= 0.0) {
+        return Fail(error, yaml::Error(source, g["max_median_time_s"], key + ".max_median_time_s",
+                                       "must be > 0 s"));
+      }
+      e.max_median_time_s = t;
+    }
+    if (!seen.insert({e.planner, e.scenario}).second) {
+      return Fail(error, yaml::Error(source, g, key,
+                                     "planner '" + e.planner + "' x scenario '" + e.scenario +
+                                         "' listed twice"));
+    }
+    b.entries.push_back(std::move(e));
+  }
+  *out = std::move(b);
+  return true;
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+bool LoadBaselineString(std::string_view text, const std::string& source, Baseline* baseline,
+                        std::string* error) {
+  YAML::Node root;
+  return yaml::Parse(text, source, &root, error) && ParseBaseline(root, source, baseline, error);
+}
+
+bool LoadBaselineFile(const std::string& path, Baseline* baseline, std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return Fail(error, path + ": no such baseline file");
+  YAML::Node root;
+  return yaml::ParseFile(path, &root, error) && ParseBaseline(root, path, baseline, error);
+}
+
+int MinPassingSuccesses(int n, double min_rate) {
+  // The Wilson upper bound grows with the count, so the first passing count is the answer.
+  for (int s = 0; s <= n; ++s) {
+    if (WilsonInterval(s, n).high >= min_rate) return s;
+  }
+  return n + 1;  // not even n/n passes (min_rate above the n/n upper bound of 1: impossible)
+}
+
+bool CheckSummary(const json& summary, const Baseline& baseline, std::vector<GateResult>* results,
+                  std::string* error) {
+  if (!summary.is_object() || !summary.contains("groups") || !summary["groups"].is_array()) {
+    return Fail(error, "summary: expected an object with a \"groups\" list (a suite's summary.json)");
+  }
+  const json& groups = summary["groups"];
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const json& g = groups[i];
+    const std::string where = "summary: groups[" + std::to_string(i) + "]";
+    if (!g.is_object()) return Fail(error, where + ": expected an object");
+    for (const char* k : {"planner", "scenario"}) {
+      if (!g.contains(k) || !g[k].is_string()) return Fail(error, where + "." + k + ": expected a string");
+    }
+    for (const char* k : {"n", "successes"}) {
+      if (!g.contains(k) || !g[k].is_number_integer() || g[k].get<long long>() < 0) {
+        return Fail(error, where + "." + k + ": expected a whole number >= 0");
+      }
+    }
+    if (g["successes"].get<long long>() > g["n"].get<long long>()) {
+      return Fail(error, where + ": successes > n");
+    }
+  }
+  results->clear();
+  for (const BaselineEntry& e : baseline.entries) {
+    GateResult r;
+    r.planner = e.planner;
+    r.scenario = e.scenario;
+    r.min_success_rate = e.min_success_rate;
+    const json* found = nullptr;
+    for (const json& g : groups) {
+      if (g["planner"] == e.planner && g["scenario"] == e.scenario) found = &g;
+    }
+    if (!found) {
+      r.passed = false;
+      r.reason = "missing from the summary (baseline " + e.where + ")";
+      results->push_back(std::move(r));
+      continue;
+    }
+    r.n = static_cast<int>((*found)["n"].get<long long>());
+    r.successes = static_cast<int>((*found)["successes"].get<long long>());
+    r.success_rate = r.n > 0 ? static_cast<double>(r.successes) / r.n : 0.0;
+    // Recomputed from the counts rather than read, so an edited summary cannot pass.
+    r.wilson_high = WilsonInterval(r.successes, r.n).high;
+    r.min_passing_successes = MinPassingSuccesses(r.n, e.min_success_rate);
+    r.passed = true;
+    if (r.n == 0) {
+      r.passed = false;
+      r.reason = "no runs";
+    } else if (r.wilson_high < e.min_success_rate) {
+      r.passed = false;
+      r.reason = "success " + std::to_string(r.successes) + "/" + std::to_string(r.n) +
+                 ": Wilson upper bound " + Fixed(r.wilson_high, 3) + " < min_success_rate " +
+                 Fixed(e.min_success_rate, 3) + " (needs >= " +
+                 std::to_string(r.min_passing_successes) + "/" + std::to_string(r.n) + ")";
+    }
+    if (r.passed && e.max_median_time_s) {
+      const json* t = nullptr;
+      if (found->contains("time_s") && (*found)["time_s"].is_object() &&
+          (*found)["time_s"].contains("median")) {
+        t = &(*found)["time_s"]["median"];
+      }
+      if (!t || !t->is_number()) {
+        r.passed = false;
+        r.reason = "no median time (no successful run) but max_median_time_s is set";
+      } else if (t->get<double>() > *e.max_median_time_s) {
+        r.passed = false;
+        r.reason = "median time " + Fixed(t->get<double>(), 2) + " s > max_median_time_s " +
+                   Fixed(*e.max_median_time_s, 2) + " s";
+      }
+    }
+    if (r.passed) {
+      r.reason = "success " + std::to_string(r.successes) + "/" + std::to_string(r.n) +
+                 ", Wilson upper bound " + Fixed(r.wilson_high, 3) + " >= " +
+                 Fixed(e.min_success_rate, 3);
+    }
+    results->push_back(std::move(r));
+  }
+  return true;
+}
+
+std::string GateTable(const std::vector<GateResult>& results) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-9s %-14s %-16s %7s %6s %6s %6s  %s\n", "result", "planner",
+                "scenario", "success", "rate", "w_high", "min", "detail");
+  out += line;
+  int failed = 0;
+  for (const GateResult& r : results) {
+    if (!r.passed) ++failed;
+    const std::string counts = std::to_string(r.successes) + "/" + std::to_string(r.n);
+    std::snprintf(line, sizeof line, "%-9s %-14s %-16s %7s %6.3f %6.3f %6.3f  %s\n",
+                  r.passed ? "passed" : "REGRESSED", r.planner.c_str(), r.scenario.c_str(),
+                  counts.c_str(), r.success_rate, r.wilson_high, r.min_success_rate,
+                  r.reason.c_str());
+    out += line;
+  }
+  out += std::to_string(results.size() - static_cast<std::size_t>(failed)) + " passed, " +
+         std::to_string(failed) + " regressed\n";
+  return out;
+}
+
+std::string XmlEscape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') break;  // not XML 1.0
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string GateJUnitXml(const std::vector<GateResult>& results, const std::string& suite_name) {
+  int failures = 0;
+  for (const GateResult& r : results) failures += r.passed ? 0 : 1;
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<testsuites name=\"depbench\" tests=\"" + std::to_string(results.size()) +
+         "\" failures=\"" + std::to_string(failures) + "\">\n";
+  out += "  <testsuite name=\"" + XmlEscape("depbench.check." + suite_name) + "\" tests=\"" +
+         std::to_string(results.size()) + "\" failures=\"" + std::to_string(failures) +
+         "\" errors=\"0\">\n";
+  for (const GateResult& r : results) {
+    out += "    <testcase classname=\"" + XmlEscape(r.planner) + "\" name=\"" +
+           XmlEscape(r.planner + "/" + r.scenario) + "\"";
+    if (r.passed) {
+      out += "/>\n";
+    } else {
+      out += ">\n      <failure message=\"" + XmlEscape(r.reason) + "\" type=\"regression\">" +
+             XmlEscape(r.reason) + "</failure>\n    </testcase>\n";
+    }
+  }
+  out += "  </testsuite>\n</testsuites>\n";
+  return out;
+}
+
+}  // namespace depbench::report
