@@ -545,6 +545,56 @@ void CheckText(std::string_view text) {
   }
 }
 
+/// Flow collections ([ and {) deeper than the limit are refused by a scan of the text:
+/// yaml-cpp's scanner reads a run of unclosed flow starts to its end before the parser (and
+/// the depth guard below) sees the first, which takes seconds for a million of them.
+/// Brackets in comments and quoted scalars do not count.
+void CheckFlowDepth(std::string_view text) {
+  int depth = 0;
+  int line = 0;
+  int column = 0;
+  char quote = 0;
+  bool comment = false;
+  char prev = '\n';
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      comment = false;  // quoted scalars may span lines: `quote` stays
+      prev = c;
+      continue;
+    }
+    const bool at_token_start = prev == ' ' || prev == '\t' || prev == '\n' || prev == '[' ||
+                                prev == '{' || prev == ',' || prev == ':';
+    if (comment) {
+      // until the end of the line
+    } else if (quote != 0) {
+      if (quote == '"' && c == '\\') {
+        ++i;  // skip the escaped character
+        ++column;
+      } else if (c == quote) {
+        quote = 0;
+      }
+    } else if (c == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+      comment = true;
+    } else if ((c == '"' || c == '\'') && at_token_start) {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxScenarioDepth) {
+        Throw(MakeMark(line, column), "scenario: nesting deeper than " +
+                                          std::to_string(kMaxScenarioDepth) +
+                                          " levels (allowed: at most " +
+                                          std::to_string(kMaxScenarioDepth) + ")");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+    prev = c;
+    ++column;
+  }
+}
+
 // First pass over the event stream: limits nesting before the node builder's recursion
 // can go deep, and refuses aliases (whose re-use could multiply the work).
 class GuardHandler : public YAML::EventHandler {
@@ -578,15 +628,18 @@ class GuardHandler : public YAML::EventHandler {
   int depth_ = 0;
 };
 
+std::string TooLarge(std::size_t bytes) {
+  return "file is " + std::to_string(bytes) + " bytes (allowed: at most " +
+         std::to_string(kMaxScenarioBytes) + " bytes, 16 MiB)";
+}
+
 /// Parses one YAML document; throws LoadError for anything not a single, sane document.
 YAML::Node ParseYaml(std::string_view text) {
   if (text.size() > kMaxScenarioBytes) {
-    char size[32];
-    std::snprintf(size, sizeof size, "%.1f", static_cast<double>(text.size()) / 1048576.0);
-    Throw(MakeMark(0, 0), std::string("scenario: file is ") + size +
-                              " MiB (allowed: at most 16 MiB)");
+    Throw(MakeMark(0, 0), "scenario: " + TooLarge(text.size()));
   }
   CheckText(text);
+  CheckFlowDepth(text);
   const std::string owned(text);
   try {
     std::istringstream stream(owned);
@@ -773,9 +826,7 @@ bool LoadScenarioFile(const std::string& path, Scenario* out, std::string* error
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size > static_cast<std::streamoff>(kMaxScenarioBytes)) {
-    char mib[32];
-    std::snprintf(mib, sizeof mib, "%.1f", static_cast<double>(size) / 1048576.0);
-    return fail(std::string("file is ") + mib + " MiB (allowed: at most 16 MiB)");
+    return fail(TooLarge(static_cast<std::size_t>(size)));
   }
   in.seekg(0, std::ios::beg);
   std::string text(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');

@@ -1,0 +1,2 @@
+# expect: 2:8: binary data: byte 0xff
+name: tÿ

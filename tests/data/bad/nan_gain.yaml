@@ -1,0 +1,6 @@
+# expect: 6:7: controller.kp: must be a number in (0, 100], got .nan (not finite)
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+controller:
+  kp: .nan

@@ -1,0 +1,6 @@
+# expect: 6:18: planners.direct.gain: must be a finite number, true or false, got .nan
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+planners:
+  direct: {gain: .nan}

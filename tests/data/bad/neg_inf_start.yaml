@@ -1,0 +1,5 @@
+# expect: 5:12: start.x: must be a finite number (m), got -.inf (not finite)
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+start: {x: -.inf, y: 0}

@@ -1,0 +1,8 @@
+# expect: 8:32: world.obstacles[0].points[2]: polygon is not strictly convex
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+world:
+  obstacles:
+    - type: polygon
+      points: [[2, 2], [4, 2], [3, 2.5], [4, 3], [2, 3]]

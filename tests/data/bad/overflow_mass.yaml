@@ -1,0 +1,6 @@
+# expect: 6:9: robot.mass: must be a number in (0, 10000] kg, got 1e999 (out of the range of a double)
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+robot:
+  mass: 1e999

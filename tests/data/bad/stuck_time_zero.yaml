@@ -1,0 +1,5 @@
+# expect: 5:22: limits.stuck_time: must be a number > 0 s, got 0
+name: t
+planner: direct
+goal: {x: 3, y: 1}
+limits: {stuck_time: 0}

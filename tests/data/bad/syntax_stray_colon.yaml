@@ -1,0 +1,2 @@
+# expect: 2:8: YAML syntax error
+name: t: u

@@ -1,0 +1,4 @@
+# expect: 4:3: YAML syntax error
+name: t
+goal:
+	x: 3
