@@ -41,9 +41,22 @@ TEST(DistanceToObstacles, BoxCircleWallPolygon) {
   Scenario w = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
   w.world.obstacles.push_back(Wall{{Vec2(0, 0), Vec2(2, 0), Vec2(2, 2)}, 0.2});
   EXPECT_NEAR(DistanceToObstacles(w, Vec2(1, 1)), 0.9, 1e-12);   // 1 m to either leg - 0.1
-  EXPECT_NEAR(DistanceToObstacles(w, Vec2(-1, 0)), 0.9, 1e-12);  // round end: 1 - 0.1
-  EXPECT_NEAR(DistanceToObstacles(w, Vec2(3, -1)), std::sqrt(2.0) - 0.1, 1e-12);  // round joint
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(-1, 0)), 1.0, 1e-12);  // flat end at x = 0
+  // Flat end corner (0, 0.1) from (-1, 1): |(1, 0.9)| = sqrt(1.81).
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(-1, 1)), std::sqrt(1.81), 1e-12);
+  // The 90 degree joint at (2, 0) is mitred: sharp outer corner (2.1, -0.1); from (3, -1):
+  // |(0.9, 0.9)| = 1.272792 (a round joint would give sqrt(2) - 0.1 = 1.314214).
+  EXPECT_NEAR(DistanceToObstacles(w, Vec2(3, -1)), 0.9 * std::sqrt(2.0), 1e-12);
   EXPECT_EQ(DistanceToObstacles(w, Vec2(1, 0.05)), 0.0);  // within the 0.1 m half-thickness
+  EXPECT_EQ(DistanceToObstacles(w, Vec2(2.08, -0.08)), 0.0);  // inside the mitre filler
+  // A hairpin (0,0) -> (2,0) -> (0,0.5) turns by 166 degrees at (2,0): bevelled, the filler
+  // is the triangle (2,0), (2,-0.1), (2,0) + 0.1 * (0.2425, 0.9701) = (2.0243, 0.0970).
+  // Its centroid (2.008, -0.001) is covered by the filler alone; (2.099, -0.099) would be
+  // inside a mitre's 0.82 m spike but is outside the bevel.
+  sim::Scenario hp = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  hp.world.obstacles.push_back(Wall{{Vec2(0, 0), Vec2(2, 0), Vec2(0, 0.5)}, 0.2});
+  EXPECT_EQ(DistanceToObstacles(hp, Vec2(2.008, -0.001)), 0.0);
+  EXPECT_GT(DistanceToObstacles(hp, Vec2(2.099, -0.099)), 0.05);
 
   Scenario p = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
   // Clockwise triangle (either winding is allowed).
@@ -137,11 +150,11 @@ TEST(ShortestPath, AroundOneBoxFollowsTheTangents) {
   EXPECT_EQ(path.grid_rows, 160);  // 8 m / 0.05
 }
 
-// A wall across the world x = 5 with an opening between y = 2.5 and y = 2.5 + gap (wall
-// ends are round, thickness 0.1, so the free opening is gap - 0.1 wide).
-Scenario Doorway(double wall_end_gap) {
+// A wall across the world at x = 5, 0.1 m thick, with an opening of `gap` metres centred on
+// y = 3 (wall ends are flat at their end points, so the opening is exactly `gap`).
+Scenario Doorway(double gap) {
   Scenario s = World({0, 0}, {10, 6}, {2, 3}, {8, 3});
-  const double lo = 3.0 - 0.5 * wall_end_gap, hi = 3.0 + 0.5 * wall_end_gap;
+  const double lo = 3.0 - 0.5 * gap, hi = 3.0 + 0.5 * gap;
   s.world.obstacles.push_back(Wall{{Vec2(5, -1), Vec2(5, lo)}, 0.1});
   s.world.obstacles.push_back(Wall{{Vec2(5, hi), Vec2(5, 7)}, 0.1});
   return s;
@@ -149,21 +162,21 @@ Scenario Doorway(double wall_end_gap) {
 
 TEST(ShortestPath, GapNarrowerThanTheRobotIsDisconnected) {
   std::string error;
-  // Opening 0.8 - 0.1 = 0.7 m < 0.8 m width.
-  const double narrow = ShortestPathLength(Doorway(0.8), &error);
+  // Opening 0.7 m < 0.8 m width.
+  const double narrow = ShortestPathLength(Doorway(0.7), &error);
   EXPECT_TRUE(error.empty()) << error;
   EXPECT_EQ(narrow, std::numeric_limits<double>::infinity());
-  EXPECT_FALSE(Connected(Doorway(0.8), &error));
+  EXPECT_FALSE(Connected(Doorway(0.7), &error));
   EXPECT_TRUE(error.empty()) << error;
-  // Opening 1.0 - 0.1 = 0.9 m > 0.8 m: straight through the middle, 8 - 2 = 6 m.
-  const double wide = ShortestPathLength(Doorway(1.0), &error);
+  // Opening 0.9 m > 0.8 m: straight through the middle, 8 - 2 = 6 m.
+  const double wide = ShortestPathLength(Doorway(0.9), &error);
   EXPECT_NEAR(wide, 6.0, 0.01 * 6.0);
-  EXPECT_TRUE(Connected(Doorway(1.0), &error));
+  EXPECT_TRUE(Connected(Doorway(0.9), &error));
   // A smaller inflation radius opens the narrow door.
   ShortestPathConfig thin;
   thin.inflation_radius = 0.3;
   ShortestPath path;
-  ASSERT_TRUE(ComputeShortestPath(Doorway(0.8), thin, &path, &error)) << error;
+  ASSERT_TRUE(ComputeShortestPath(Doorway(0.7), thin, &path, &error)) << error;
   EXPECT_NEAR(path.length_m, 6.0, 0.01 * 6.0);
 }
 
@@ -194,31 +207,31 @@ TEST(ShortestPath, BadInputIsAnErrorNotAPath) {
   ShortestPathConfig bad;
   bad.cell_size = 0.0;
   ShortestPath path;
-  EXPECT_FALSE(ComputeShortestPath(Doorway(1.0), bad, &path, &error));
+  EXPECT_FALSE(ComputeShortestPath(Doorway(0.9), bad, &path, &error));
   EXPECT_NE(error.find("cell_size"), std::string::npos) << error;
 
   ShortestPathConfig tiny;
   tiny.max_cells = 1000;  // 200 x 120 cells needed
-  EXPECT_FALSE(ComputeShortestPath(Doorway(1.0), tiny, &path, &error));
+  EXPECT_FALSE(ComputeShortestPath(Doorway(0.9), tiny, &path, &error));
   EXPECT_NE(error.find("max_cells"), std::string::npos) << error;
 }
 
 TEST(ShortestPathCache, OneComputationPerGeometry) {
   const ShortestPathCache cache;
   std::string error;
-  const double a = cache.Length(Doorway(1.0), &error);
-  const double b = cache.Length(Doorway(1.0), &error);
+  const double a = cache.Length(Doorway(0.9), &error);
+  const double b = cache.Length(Doorway(0.9), &error);
   EXPECT_EQ(cache.size(), 1u);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(a, ShortestPathLength(Doorway(1.0), &error));
+  EXPECT_EQ(a, ShortestPathLength(Doorway(0.9), &error));
   // Same name, different geometry: a new entry with its own answer.
-  EXPECT_EQ(cache.Length(Doorway(0.8), &error), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(cache.Length(Doorway(0.7), &error), std::numeric_limits<double>::infinity());
   EXPECT_EQ(cache.size(), 2u);
-  EXPECT_NE(GeometryHash(Doorway(1.0)), GeometryHash(Doorway(0.8)));
+  EXPECT_NE(GeometryHash(Doorway(0.9)), GeometryHash(Doorway(0.7)));
   // The start pose's heading does not change the path, so not the hash either.
-  Scenario turned = Doorway(1.0);
+  Scenario turned = Doorway(0.9);
   turned.start.theta = 1.0;
-  EXPECT_EQ(GeometryHash(turned), GeometryHash(Doorway(1.0)));
+  EXPECT_EQ(GeometryHash(turned), GeometryHash(Doorway(0.9)));
 }
 
 }  // namespace
