@@ -1,0 +1,146 @@
+// `depbench run SCENARIO.yaml --planner NAME[,NAME...]`: one scenario, one seed, each
+// planner in turn; per-planner folders and a comparison when there are several.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/run_support.h"
+#include "planners/params.h"
+#include "report/plot/plot.h"
+#include "sim/runner.h"
+
+namespace depbench::apps {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string planners;
+  std::uint64_t seed = 0;
+  bool seed_given = false;
+  std::string out;
+  std::vector<std::string> settings;
+  bool force = false;
+  bool no_png = false;
+  bool no_cycles = false;
+  double log_rate_hz = 50.0;
+  double danger_distance = 0.10;
+};
+
+std::vector<std::string> SplitCommas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+void PrintTable(const std::vector<sim::RunRecord>& records,
+                const std::vector<report::RunMetrics>& metrics,
+                const std::vector<report::CpuMetrics>& cpu) {
+  std::printf("%-12s %-10s %8s %9s %6s %9s %5s %11s\n", "planner", "outcome", "time_s", "path_m",
+              "eff", "min_clr_m", "coll", "plan_med_us");
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    std::printf("%-12s %-10s %8.2f %9.2f %6.3f %9.3f %5d %11.2f\n", records[i].planner.c_str(),
+                sim::ToString(records[i].outcome), metrics[i].time_s, metrics[i].path_length_m,
+                metrics[i].path_efficiency, metrics[i].min_clearance_m, metrics[i].collisions,
+                cpu[i].planner_us.median);
+  }
+}
+
+int Run(const RunArgs& args) {
+  sim::Scenario scenario;
+  std::string error;
+  if (!LoadScenarioWithSettings(args.scenario, args.settings, &scenario, &error)) {
+    return BadInput(error);
+  }
+  std::vector<std::string> names = SplitCommas(args.planners.empty() ? scenario.planner : args.planners);
+  if (names.empty()) return BadInput("--planner: no planner named");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (names[i] == names[k]) return BadInput("--planner: '" + names[i] + "' named twice");
+    }
+    if (!sim::CheckPlanner(scenario, names[i], {}, &error)) return BadInput(error);
+  }
+  const std::uint64_t seed = args.seed_given ? args.seed : scenario.seed;
+  const std::string out = args.out.empty() ? ("out/" + scenario.name) : args.out;
+  if (!CheckOutputDir(out, args.force, &error)) return BadInput(error);
+
+  sim::RunOptions options;
+  options.log_rate_hz = args.log_rate_hz;
+  options.danger_distance = args.danger_distance;
+  RunOutputOptions output;
+  output.png = !args.no_png;
+  output.cycles = !args.no_cycles;
+
+  std::vector<sim::RunRecord> records;
+  std::vector<report::RunMetrics> metrics(names.size());
+  std::vector<report::CpuMetrics> cpu(names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    records.push_back(sim::RunEpisode(scenario, names[i], {}, seed, options));
+    const std::string dir =
+        names.size() == 1 ? out : (std::filesystem::path(out) / names[i]).string();
+    if (!WriteRun(dir, scenario, records.back(), output, &metrics[i], &cpu[i], &error)) {
+      std::cerr << "depbench: " << error << "\n";
+      return 3;  // an I/O failure, not bad input
+    }
+    std::cout << scenario.name << " / " << names[i] << ": " << sim::ToString(records.back().outcome)
+              << " after " << metrics[i].time_s << " s (" << records.back().message << ") -> "
+              << (std::filesystem::path(dir) / "run.json").string() << "\n";
+  }
+  if (names.size() > 1 && output.png) {
+    std::vector<const sim::RunRecord*> runs;
+    for (const sim::RunRecord& r : records) runs.push_back(&r);
+    const std::string png = (std::filesystem::path(out) / "comparison.png").string();
+    std::vector<unsigned char> bytes;
+    if (!report::RenderComparisonPng(scenario, runs, report::PlotOptions{}, &bytes, &error) ||
+        !report::WritePngFile(png, bytes, &error)) {
+      std::cerr << "depbench: " << error << "\n";
+      return 3;
+    }
+    std::cout << "comparison picture: " << png << "\n";
+  }
+  PrintTable(records, metrics, cpu);
+  std::cout << "output: " << out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Simulate one scenario until the goal (position, then heading), a collision, the time "
+      "limit or 'stuck'. Writes OUT/run.json (outcome, metrics, cpu, trajectory_hash, config), "
+      "OUT/trajectory.csv, OUT/cycles.json, OUT/scenario.yaml and PNGs; with several planners "
+      "OUT/<planner>/... and OUT/comparison.png. Exit 0 when the runs completed, whatever their "
+      "outcome; 2 on bad input.");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file (see scenarios/README.md)")
+      ->required();
+  cmd->add_option("--planner,-p", args->planners,
+                  "Planner name, or several separated by commas (dep,vph); default: the "
+                  "scenario's 'planner' key. See list-planners.");
+  cmd->add_option("--seed", args->seed, "Run seed (default: the scenario's 'seed')")
+      ->each([args](const std::string&) { args->seed_given = true; });
+  cmd->add_option("--out,-o", args->out, "Output folder (default: out/<scenario name>)");
+  cmd->add_option("--set", args->settings,
+                  "Override a scenario value: key=value with the file's key path, e.g. "
+                  "lidar.beams=180, controller.kp=1.0, planners.dep.w_angle=0 (or dep.w_angle=0). "
+                  "Repeatable.")
+      ->take_all();
+  cmd->add_flag("--force", args->force, "Overwrite a non-empty output folder");
+  cmd->add_flag("--no-png", args->no_png, "Do not render the PNG pictures");
+  cmd->add_flag("--no-cycles", args->no_cycles, "Do not write cycles.json (per-cycle diagnostics)");
+  cmd->add_option("--log-rate", args->log_rate_hz, "Trajectory logging rate in Hz (default 50)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--danger-distance", args->danger_distance,
+                  "Clearance in metres at or below which time counts as in danger (default 0.10)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->callback([args, exit_code] { *exit_code = Run(*args); });
+}
+
+}  // namespace depbench::apps

@@ -1,0 +1,46 @@
+// A run on disk: DIR/run.json (summary, metrics, config), DIR/trajectory.csv (every logged
+// sample), DIR/cycles.json (every planning cycle with its diagnostics), DIR/scenario.yaml
+// (the effective scenario, so a run can be redrawn or rerun from its folder alone).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "report/metrics.h"
+#include "sim/run_record.h"
+#include "sim/scenario.h"
+
+namespace depbench::report {
+
+/// run.json's contents. `cpu` may be null (suites compare runs without timing).
+nlohmann::json RunToJson(const sim::Scenario& scenario, const sim::RunRecord& record,
+                         const RunMetrics& metrics, const CpuMetrics* cpu);
+
+/// trajectory.csv: header line, then one line per sample, fixed formatting.
+std::string TrajectoryCsv(const sim::RunRecord& record);
+
+/// cycles.json: one object per planning cycle (time, pose, target, motion, speed cap,
+/// mode, evasion points, candidates with their costs, VPH valleys, timing).
+nlohmann::json CyclesToJson(const sim::RunRecord& record);
+
+/// The trajectory_hash as 16 lowercase hex digits.
+std::string HashHex(std::uint64_t hash);
+
+struct RunFiles {
+  bool trajectory_csv = true;
+  bool cycles_json = true;
+  bool scenario_yaml = true;
+};
+
+/// Writes the run's files into `dir` (created if missing), each atomically.
+bool WriteRunDirectory(const std::string& dir, const sim::Scenario& scenario,
+                       const sim::RunRecord& record, const RunMetrics& metrics,
+                       const CpuMetrics* cpu, const RunFiles& files, std::string* error);
+
+/// Reads a run back from its run.json path (with trajectory.csv, cycles.json and
+/// scenario.yaml beside it) for redrawing. False with a message on failure.
+bool ReadRunDirectory(const std::string& run_json_path, sim::Scenario* scenario,
+                      sim::RunRecord* record, std::string* error);
+
+}  // namespace depbench::report
