@@ -51,6 +51,12 @@ Lidar::Lidar(const LidarConfig& config, const Pose2& mount, std::uint64_t seed,
     scan->range_max = config.range_max;
     scan->stamp_s = 0.0;
   }
+  dir_x_.resize(n);
+  dir_y_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    dir_x_[i] = std::cos(mount.theta + published_.angles[i]);
+    dir_y_[i] = std::sin(mount.theta + published_.angles[i]);
+  }
 }
 
 double Lidar::BeamTime(std::int64_t beam) const {
@@ -59,11 +65,9 @@ double Lidar::BeamTime(std::int64_t beam) const {
   return static_cast<double>((revolution + 1) * config_.beams) * beam_period_;
 }
 
-double Lidar::Cast(const Pose2& sensor, double angle) {
-  const double a = sensor.theta + angle;
-  const b2Vec2 from(static_cast<float>(sensor.x), static_cast<float>(sensor.y));
-  const b2Vec2 to(static_cast<float>(sensor.x + config_.range_max * std::cos(a)),
-                  static_cast<float>(sensor.y + config_.range_max * std::sin(a)));
+double Lidar::Cast(const b2Vec2& from, double dir_x, double dir_y) {
+  const b2Vec2 to(from.x + static_cast<float>(config_.range_max * dir_x),
+                  from.y + static_cast<float>(config_.range_max * dir_y));
   ClosestHit hit(robot_);
   world_->RayCast(&hit, from, to);
   // Draw the dropout for every beam so that the dropout stream does not depend on what
@@ -86,10 +90,15 @@ void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robo
     const double t = BeamTime(next_beam_);
     if (t > t1 + 1e-9 * span) break;
     const double s = span > 0.0 ? std::clamp((t - t0) / span, 0.0, 1.0) : 1.0;
-    const Pose2 robot{robot0.x + s * (robot1.x - robot0.x), robot0.y + s * (robot1.y - robot0.y),
-                      robot0.theta + s * (robot1.theta - robot0.theta)};
+    const double x = robot0.x + s * (robot1.x - robot0.x);
+    const double y = robot0.y + s * (robot1.y - robot0.y);
+    const double theta = robot0.theta + s * (robot1.theta - robot0.theta);
+    const double c = std::cos(theta), sn = std::sin(theta);
+    const b2Vec2 from(static_cast<float>(x + c * mount_.x - sn * mount_.y),
+                      static_cast<float>(y + sn * mount_.x + c * mount_.y));
     const std::size_t i = static_cast<std::size_t>(next_beam_ % n);
-    building_.ranges[i] = Cast(planners::Compose(robot, mount_), building_.angles[i]);
+    building_.ranges[i] =
+        Cast(from, c * dir_x_[i] - sn * dir_y_[i], sn * dir_x_[i] + c * dir_y_[i]);
     ++next_beam_;
     if (next_beam_ % n == 0) {  // revolution complete: publish it
       building_.stamp_s = t;

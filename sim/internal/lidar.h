@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <box2d/box2d.h>
 
@@ -33,9 +34,9 @@ class Lidar {
   }
   const planners::Scan& latest() const { return published_; }
 
-  /// The range one beam would report from sensor pose `sensor` with beam angle `angle`
-  /// (radians, sensor frame), noise and dropout included; kNoReturn for nothing in range.
-  double Cast(const Pose2& sensor, double angle);
+  /// The range one beam reports from sensor position `from` along unit `direction` (world
+  /// frame), noise and dropout included; kNoReturn for nothing in range.
+  double Cast(const b2Vec2& from, double dir_x, double dir_y);
 
  private:
   double BeamTime(std::int64_t beam) const;
@@ -48,6 +49,8 @@ class Lidar {
   Rng dropout_rng_;
   std::int64_t next_beam_ = 0;  // beams cast since t = 0 (revolution = next_beam_ / N)
   double beam_period_;          // s, T / N
+  std::vector<double> dir_x_;   // beam directions in the robot frame (mount yaw included)
+  std::vector<double> dir_y_;
   planners::Scan building_;
   planners::Scan published_;
   bool ready_ = false;
