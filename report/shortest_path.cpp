@@ -255,10 +255,17 @@ class Grid {
   std::vector<unsigned char> free_;
 };
 
+// Ties on f go to the larger g (the node nearer the goal), so an open stretch is crossed in
+// a straight run instead of a front of equal-f nodes; then the index, for determinism.
 struct OpenEntry {
   double f;
+  double g;
   std::size_t index;
-  bool operator>(const OpenEntry& o) const { return f > o.f || (f == o.f && index > o.index); }
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (g != o.g) return g < o.g;
+    return index > o.index;
+  }
 };
 
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -311,7 +318,7 @@ std::vector<Vec2> LazyThetaStar(const Grid& grid, const Vec2& start, const Vec2&
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open;
   g[s_idx] = 0.0;
   parent[s_idx] = s_idx;
-  open.push({(goal - start).norm(), s_idx});
+  open.push({(goal - start).norm(), 0.0, s_idx});
   while (!open.empty()) {
     const std::size_t s = open.top().index;
     open.pop();
@@ -349,7 +356,7 @@ std::vector<Vec2> LazyThetaStar(const Grid& grid, const Vec2& start, const Vec2&
       if (c < g[nb]) {
         g[nb] = c;
         parent[nb] = ps_parent;
-        open.push({c + (goal - pn).norm(), nb});
+        open.push({c + (goal - pn).norm(), c, nb});
       }
     }
   }
