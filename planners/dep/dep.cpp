@@ -38,9 +38,8 @@ bool DepConfig::Validate(std::string* error) const {
     return Fail(error, "rotate_in_place_angle", "an angle in (0, pi] rad", rotate_in_place_angle);
   if (!std::isfinite(goal_reached_radius) || goal_reached_radius < 0.0)
     return Fail(error, "goal_reached_radius", "a finite distance >= 0 m", goal_reached_radius);
-  if (!std::isfinite(fallback_align_angle) || fallback_align_angle <= 0.0 ||
-      fallback_align_angle > std::numbers::pi)
-    return Fail(error, "fallback_align_angle", "an angle in (0, pi] rad", fallback_align_angle);
+  if (!std::isfinite(align_angle) || align_angle <= 0.0 || align_angle > rotate_in_place_angle)
+    return Fail(error, "align_angle", "an angle in (0, rotate_in_place_angle] rad", align_angle);
   return true;
 }
 
@@ -52,11 +51,11 @@ std::vector<ParamBinding> DepParamBindings(DepConfig* c) {
       {"w_angle", &c->w_angle, "weight of J_angle_norm, Eq. (25); paper 0.5"},
       {"delta_max", &c->delta_max, "clustering gap Delta_max of Eq. (15), rad; 0.0524 (3 deg)"},
       {"rotate_in_place_angle", &c->rotate_in_place_angle,
-       "turn on the spot for targets further off the heading, rad; pi/2 (pi: never)"},
+       "turn on the spot for targets further off the heading, rad; pi/2 (pi: only fallback)"},
       {"goal_reached_radius", &c->goal_reached_radius,
        "within this distance of the goal, target the goal regardless, m; 0.15"},
-      {"fallback_align_angle", &c->fallback_align_angle,
-       "no candidate: turn on the spot until the opening is this close to the heading, rad; 0.2"},
+      {"align_angle", &c->align_angle,
+       "turning on the spot ends once the target is this close to the heading, rad; 0.2"},
   };
 }
 
@@ -96,6 +95,7 @@ class DepPlanner final : public Planner {
     has_last_target_ = false;
     last_target_ = Vec2::Zero();
     last_turn_threshold_ = 0.0;
+    rotating_ = false;
     diagnostics_.Clear();
     Reserve();
   }
@@ -115,7 +115,8 @@ class DepPlanner final : public Planner {
     diagnostics_.candidates.reserve(129);
   }
 
-  // Sets target, bearing, motion and remembers the target for "keep-last".
+  // Sets target, bearing, motion and remembers the target for "keep-last". Turning on the
+  // spot starts beyond `turn_threshold` and ends within align_angle (hysteresis).
   PlannerOutput Emit(const PlannerInput& in, const Vec2& target, bool is_goal, const char* mode,
                      double turn_threshold);
 
@@ -127,6 +128,7 @@ class DepPlanner final : public Planner {
   bool has_last_target_ = false;
   Vec2 last_target_ = Vec2::Zero();
   double last_turn_threshold_ = 0.0;  // so a kept opening is still entered aligned
+  bool rotating_ = false;             // turning on the spot until within align_angle
   PlanDiagnostics diagnostics_;
 };
 
@@ -139,7 +141,8 @@ PlannerOutput DepPlanner::Emit(const PlannerInput& in, const Vec2& target, bool 
   const double bearing = d.norm() > 1e-9 ? WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)
                                          : 0.0;
   // A target behind: forward speed would only carry the robot away from it (docs/dep.md).
-  out.motion = std::abs(bearing) > turn_threshold ? Motion::kRotateInPlace : Motion::kTrack;
+  rotating_ = std::abs(bearing) > (rotating_ ? config_.align_angle : turn_threshold);
+  out.motion = rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
   diagnostics_.chosen_direction = bearing;
   diagnostics_.mode = mode;
   has_last_target_ = true;
@@ -158,6 +161,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     PlannerOutput out;
     out.target = IsFinite(in.pose) ? in.pose.position() : Vec2::Zero();
     out.motion = Motion::kStop;
+    rotating_ = false;
     diagnostics_.mode = "invalid-input";
     return out;
   }
@@ -168,7 +172,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     diagnostics_.goal_visible = true;
     diagnostics_.candidates.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));
     PlannerOutput out = Emit(in, goal, true, "goal-reached", rotate);
-    out.motion = Motion::kTrack;
+    out.motion = Motion::kTrack;  // the controller orients at the goal itself
+    rotating_ = false;
     return out;
   }
 
@@ -232,8 +237,11 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   const double a = lidar.theta + opening.angle;
   const Vec2 target = lidar.position() + config_.d_max * Vec2(std::cos(a), std::sin(a));
   PlannerOutput out = Emit(in, target, false, opening.is_gap ? "turn-widest" : "enclosed",
-                           config_.fallback_align_angle);
-  if (!opening.is_gap) out.motion = Motion::kRotateInPlace;
+                           config_.align_angle);
+  if (!opening.is_gap) {
+    out.motion = Motion::kRotateInPlace;
+    rotating_ = true;
+  }
   return out;
 }
 

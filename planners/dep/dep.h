@@ -27,19 +27,22 @@ struct DepConfig {
   /// robot could pass: Eq. (16)-(17) decide passability, not the clustering.
   double delta_max = 0.05235987755982988;
   /// A target more than this far off the robot's heading (radians, seen from the axle) is
-  /// approached by turning on the spot first (Motion::kRotateInPlace). Not in the paper;
-  /// pi/2: beyond it any forward speed takes the robot away from the target (e.g. the way out
-  /// of a U lies behind). pi switches turning on the spot off (the paper's pure PD).
+  /// approached by turning on the spot first (Motion::kRotateInPlace) until it lies within
+  /// align_angle. Not in the paper; pi/2: beyond it any forward speed takes the robot away
+  /// from the target (e.g. the way out of a U lies behind). pi switches turning on the spot
+  /// off (the paper's pure PD) except in the fallback.
   double rotate_in_place_angle = 1.5707963267948966;
   /// Distance from the axle centre to the goal, metres, within which DEP hands the goal to the
   /// controller whatever the scan shows, so a robot at the goal is not sent away to an evasion
   /// point while it turns to the goal heading. Not in the paper; 0.15, the controller's
   /// default goal_tolerance.
   double goal_reached_radius = 0.15;
-  /// Fallback only (no candidate): the robot turns on the spot until the chosen opening lies
-  /// within this angle of its heading (radians), then drives toward it. Not in the paper;
-  /// 0.2 rad (11 deg) points the 0.8 m body into the opening before it moves.
-  double fallback_align_angle = 0.2;
+  /// Once turning on the spot, the robot turns until the target lies within this angle of
+  /// its heading (radians), then tracks it; in the fallback it also starts the turn. Not in
+  /// the paper; 0.2 rad (11 deg): the PD then drives almost straight, where a hand-over at
+  /// 90 deg would arc the front 0.3 m sideways (into the side wall of a 2 m wide U).
+  /// At most rotate_in_place_angle.
+  double align_angle = 0.2;
 
   /// False with a message naming the field and what is allowed when a value is out of range.
   bool Validate(std::string* error) const;

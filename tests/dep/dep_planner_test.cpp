@@ -329,6 +329,23 @@ TEST(DepPlanner, AtTheGoalTheGoalIsKept) {
   EXPECT_TRUE(rig.diag().evasion_left.empty());
 }
 
+TEST(DepPlanner, TurningOnTheSpotLastsUntilAligned) {
+  // No obstacle, so the target is the goal; only its bearing from the heading changes.
+  Rig rig;
+  const auto bearing_goal = [&](double bearing) {
+    rig.goal = Pose2{3.0 * std::cos(bearing), 3.0 * std::sin(bearing), 0.0};
+    return rig.Plan().motion;
+  };
+  EXPECT_EQ(bearing_goal(3.0), Motion::kRotateInPlace);  // 3.0 > pi/2: start turning
+  EXPECT_EQ(bearing_goal(1.0), Motion::kRotateInPlace);  // 1.0 > 0.2: keep turning
+  EXPECT_EQ(bearing_goal(0.1), Motion::kTrack);          // 0.1 <= 0.2: aligned, drive
+  EXPECT_EQ(bearing_goal(1.0), Motion::kTrack);          // 1.0 <= pi/2: no new turn
+  rig.planner->Reset();
+  EXPECT_EQ(bearing_goal(3.0), Motion::kRotateInPlace);
+  ASSERT_TRUE(rig.planner->Configure({{"rotate_in_place_angle", kPi}}, nullptr));
+  EXPECT_EQ(bearing_goal(3.0), Motion::kTrack);  // pi: the paper's pure PD
+}
+
 // ---- Parameters ----
 
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
@@ -342,7 +359,7 @@ TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   EXPECT_NEAR(p.at("delta_max"), Deg(3.0), 1e-15);
   EXPECT_NEAR(p.at("rotate_in_place_angle"), kPi / 2.0, 1e-15);
   EXPECT_EQ(p.at("goal_reached_radius"), 0.15);
-  EXPECT_EQ(p.at("fallback_align_angle"), 0.2);
+  EXPECT_EQ(p.at("align_angle"), 0.2);
   EXPECT_TRUE(DepConfig{}.Validate(nullptr));
 }
 
@@ -387,7 +404,7 @@ TEST(DepParams, EachFieldIsValidated) {
                {"delta_max", -0.01},
                {"rotate_in_place_angle", 0.0},
                {"goal_reached_radius", -1.0},
-               {"fallback_align_angle", 4.0}};
+               {"align_angle", 1.6}};  // > rotate_in_place_angle = pi/2
   for (const auto& c : cases) {
     DepConfig cfg;
     ParamMap p{{c.name, c.bad}};
