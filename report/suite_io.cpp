@@ -163,13 +163,13 @@ struct Reader {
   }
 
   bool ParsePlanner(const YAML::Node& n, const std::string& key, SuitePlanner* p) {
-    YAML::Node name_node = n;
+    // Never assign one YAML::Node to another: yaml-cpp's operator= rewrites the node
+    // referred to, not the handle.
     if (n.IsScalar()) {
       if (!yaml::GetString(source, n, key, &p->planner, error)) return false;
     } else {
       if (!yaml::CheckMap(source, n, key, {"label", "planner", "params"}, error)) return false;
       if (!n["planner"]) return Fail(error, Err(n, key + ".planner", "missing (e.g. planner: dep)"));
-      name_node = n["planner"];
       if (!yaml::GetString(source, n["planner"], key + ".planner", &p->planner, error)) return false;
       if (n["params"]) {
         std::vector<std::string> keys;
@@ -188,7 +188,7 @@ struct Reader {
     if (p->label.empty()) p->label = p->planner;
     std::string why;
     auto planner = planners::CreatePlanner(p->planner, &why);
-    if (!planner) return Fail(error, Err(name_node, key + ".planner", why));
+    if (!planner) return Fail(error, Err(n.IsMap() ? n["planner"] : n, key + ".planner", why));
     if (!planner->Configure(p->params, &why)) {
       return Fail(error, Err(n.IsMap() && n["params"] ? n["params"] : n, key + ".params", why));
     }

@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "report/suite_io.h"
+#include "report/suite_runner.h"
+
+namespace depbench::report {
+namespace {
+
+const std::string kScenarios = std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/suites";
+
+const char* kGood = R"(name: t
+seed: 5
+trials: 3
+scenarios:
+  - family: u_shape
+    params: {width: [2.2, 2.8], depth: {values: [2.6, 3.0]}}
+  - family: clutter
+    name: clutter_dense
+    params: {count: [6, 9]}
+    trials: 2
+planners:
+  - dep
+  - {label: dep_w0, planner: dep, params: {w_angle: 0}}
+vary:
+  start: {x: 0.1, theta: 0.05}
+  sensor_noise: false
+)";
+
+TEST(SuiteIo, LoadsAGoodSuite) {
+  Suite s;
+  std::string error;
+  ASSERT_TRUE(LoadSuiteString(kGood, "t.yaml", kScenarios, &s, &error)) << error;
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seed, 5u);
+  ASSERT_EQ(s.scenarios.size(), 2u);
+  EXPECT_EQ(s.scenarios[0].trials, 3);
+  EXPECT_EQ(s.scenarios[1].trials, 2);
+  EXPECT_EQ(s.scenarios[1].name, "clutter_dense");
+  EXPECT_EQ(s.scenarios[0].params.at("width").kind, ParamChoice::Kind::kUniform);
+  EXPECT_EQ(s.scenarios[0].params.at("depth").kind, ParamChoice::Kind::kValues);
+  ASSERT_EQ(s.planners.size(), 2u);
+  EXPECT_EQ(s.planners[1].label, "dep_w0");
+  EXPECT_EQ(s.planners[1].params.at("w_angle"), 0.0);
+  EXPECT_DOUBLE_EQ(s.vary.start_x, 0.1);
+  EXPECT_FALSE(s.vary.sensor_noise);
+
+  std::vector<SuiteInstance> a, b;
+  ASSERT_TRUE(BuildInstances(s, &a, &error)) << error;
+  ASSERT_TRUE(BuildInstances(s, &b, &error)) << error;
+  ASSERT_EQ(a.size(), 5u);  // sorted by name: clutter_dense 0-1, u_shape 0-2
+  EXPECT_EQ(a[0].scenario.name, "clutter_dense");
+  EXPECT_EQ(a[2].scenario.name, "u_shape");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].seed, TrialSeed(5, a[i].scenario.name, a[i].trial));
+    EXPECT_EQ(a[i].scenario.start.x, b[i].scenario.start.x);
+    EXPECT_EQ(a[i].scenario.lidar.noise_a, 0.0);  // sensor_noise: false
+    EXPECT_LE(std::fabs(a[i].scenario.start.x), 0.1);
+  }
+  // Trials differ: jitter and family draws come from the trial's seed.
+  EXPECT_NE(a[2].scenario.start.x, a[3].scenario.start.x);
+  // values: trial k takes values[k mod 2] -> depth 2.6, 3.0, 2.6: the opening moves.
+  const auto& w0 = std::get<sim::Wall>(a[2].scenario.world.obstacles[0]);
+  const auto& w1 = std::get<sim::Wall>(a[3].scenario.world.obstacles[0]);
+  EXPECT_NE(w0.points[0].x(), w1.points[0].x());
+
+  const std::vector<SuiteJob> jobs = ExpandJobs(s, a);
+  ASSERT_EQ(jobs.size(), 10u);
+  EXPECT_EQ(jobs[0].label, "dep");
+  EXPECT_EQ(jobs[0].relative_path, "runs/dep/clutter_dense/trial_0.json");
+  EXPECT_EQ(jobs[5].label, "dep_w0");
+}
+
+TEST(SuiteIo, SeedsDependOnNameAndTrialOnly) {
+  EXPECT_EQ(TrialSeed(1, "a", 0), TrialSeed(1, "a", 0));
+  EXPECT_NE(TrialSeed(1, "a", 0), TrialSeed(1, "a", 1));
+  EXPECT_NE(TrialSeed(1, "a", 0), TrialSeed(1, "b", 0));
+  EXPECT_NE(TrialSeed(1, "a", 0), TrialSeed(2, "a", 0));
+}
+
+struct BadSuite {
+  std::string text;
+  std::string fragment;
+};
+
+TEST(SuiteIo, BadSuitesAreRejectedWithLineAndColumn) {
+  const std::string planners = "planners: [dep]\n";
+  const std::string scen = "scenarios: [{family: u_shape}]\n";
+  const BadSuite cases[] = {
+      {"seed: 1\ntrails: 3\n" + scen + planners, "t.yaml:2:1: trails: unknown key (did you mean 'trials'?)"},
+      {"trials: 0\n" + scen + planners, "t.yaml:1:9: trials: expected a whole number in [1, 100000], got 0"},
+      {"trials: 3\ntrials: 4\n" + scen + planners, "t.yaml:2:1: trials: duplicate key"},
+      {"seed: -1\n" + scen + planners, "t.yaml:1:7: seed: expected a whole number"},
+      {"wall_budget_s: .inf\n" + scen + planners, "t.yaml:1:16: wall_budget_s: must be a finite number"},
+      {scen + "planners: [dpe]\n", "t.yaml:2:12: planners[0].planner: unknown planner"},
+      {scen + "planners: [{planner: dep, params: {w_angel: 0}}]\n",
+       "planners[0].params: unknown parameter 'w_angel'"},
+      {scen + "planners: [dep, dep]\n", "t.yaml:2:17: planners[1].label: label 'dep' used twice"},
+      {"scenarios: [{file: nowhere.yaml}]\n" + planners,
+       "t.yaml:1:20: scenarios[0].file: no such scenario file"},
+      {"scenarios: [{family: u_shap}]\n" + planners,
+       "t.yaml:1:22: scenarios[0].family: unknown scenario family 'u_shap' (did you mean 'u_shape'?)"},
+      {"scenarios: [{family: u_shape, params: {widht: 2}}]\n" + planners,
+       "t.yaml:1:40: scenarios[0].params.widht: unknown key"},
+      {"scenarios: [{family: u_shape, params: {width: [3, 2]}}]\n" + planners,
+       "scenarios[0].params.width: range [lo, hi] needs lo <= hi"},
+      {"scenarios: [{family: u_shape, params: {width: [1, 2, 3]}}]\n" + planners,
+       "a range is [lo, hi] with 2 numbers, got 3"},
+      {"scenarios: [{family: clutter, params: {count: [2.5, 4]}}]\n" + planners,
+       "scenarios[0].params.count: must be whole numbers"},
+      {"scenarios: [{family: u_shape, params: {width: .nan}}]\n" + planners,
+       "scenarios[0].params.width: must be a finite number"},
+      {"scenarios: [{family: u_shape}, {family: u_shape}]\n" + planners,
+       "t.yaml:1:32: scenarios[1].name: scenario name 'u_shape' used twice"},
+      {"scenarios: [{family: u_shape, file: x.yaml}]\n" + planners, "give exactly one of 'file'"},
+      {"scenarios: []\n" + planners, "scenarios: expected a non-empty list"},
+      {scen, "planners: expected a non-empty list"},
+      {scen + planners + "vary: {start: {x: -0.1}}\n", "vary.start.x: must be >= 0"},
+      {scen + planners + "vary: {sensor_noise: yes}\n", "vary.sensor_noise: expected true or false, got 'yes'"},
+      {scen + planners + "vary: {strt: {x: 0.1}}\n", "vary.strt: unknown key (did you mean 'start'?)"},
+      {"scenarios: [{family: u_shape, name: 'a/b'}]\n" + planners, "scenarios[0].name: 'a/b' cannot name a folder"},
+      {"scenarios: [{family: u_shape\n", "t.yaml:"},
+      {"", "t.yaml:1:1: empty file"},
+      {std::string(100, '[') + std::string(100, ']'), "nesting too deep"},
+      {std::string("a: 1\n\0b: 2\n", 11), "not a text file"},
+  };
+  for (const BadSuite& c : cases) {
+    Suite s;
+    std::string error;
+    EXPECT_FALSE(LoadSuiteString(c.text, "t.yaml", kScenarios, &s, &error)) << c.text;
+    EXPECT_NE(error.find(c.fragment), std::string::npos) << "got: " << error << "\nwant: " << c.fragment;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+  }
+}
+
+TEST(SuiteIo, ImpossibleJitterIsBadInputAtBuildTime) {
+  // A start jitter of +-1e6 m puts the start outside the 18 m wide world in all but about
+  // 1 in 70000 draws; 100 draws (fixed by the seed) all fail, so building reports it.
+  Suite s;
+  std::string error;
+  ASSERT_TRUE(LoadSuiteString("scenarios: [{family: clutter, params: {count: 0}}]\n"
+                              "planners: [dep]\ntrials: 1\n"
+                              "vary: {start: {x: 1000000}}\n",
+                              "t.yaml", kScenarios, &s, &error)) << error;
+  std::vector<SuiteInstance> inst;
+  EXPECT_FALSE(BuildInstances(s, &inst, &error));
+  EXPECT_NE(error.find("t.yaml:1:13: scenario 'clutter' trial 0: no valid jitter"),
+            std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace depbench::report
