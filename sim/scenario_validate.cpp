@@ -9,6 +9,7 @@
 
 #include "planners/registry.h"
 #include "sim/internal/scenario_keys.h"
+#include "sim/internal/world_builder.h"
 #include "sim/scenario.h"
 
 namespace depbench::sim {
@@ -17,13 +18,17 @@ namespace {
 using Poly = std::vector<Vec2>;
 
 constexpr double kPi = 3.14159265358979323846;
-// Box2D welds polygon vertices closer than half its linear slop (0.005 m) and drops collinear
-// ones, so such a polygon would not be the one written in the file: refuse it instead.
-constexpr double kMinVertexSpacing = 0.005;  // m, b2_linearSlop
-constexpr double kMinArea = 1e-9;            // m^2
-// Box2D polygons carry a skin of b2_polygonRadius = 0.01 m each, so two polygons touch once
-// they are 0.02 m apart. A start pose closer than that begins the run in contact.
-constexpr double kMinStartClearance = 0.02;  // m
+// Box2D welds polygon vertices closer than half its linear slop and drops collinear ones, so
+// such a polygon would not be the one written in the file: refuse it instead. The world
+// builder asks for twice the slop (sim/internal/world_builder.h); so do we.
+constexpr double kMinPolygonEdge = 2.0 * static_cast<double>(b2_linearSlop);  // 0.01 m
+// Wall segments: shorter than the slop a segment has no meaningful heading.
+constexpr double kMinWallSegment = static_cast<double>(b2_linearSlop);  // 0.005 m
+constexpr double kMinArea = 1e-9;  // m^2
+// The robot's fixture is inset by both skins (internal::kBodyInset), so Box2D reports a
+// contact where the body polygon itself meets an obstacle. Closer than Box2D's linear slop
+// (its own contact tolerance) the run would begin in or at contact.
+constexpr double kMinStartClearance = static_cast<double>(b2_linearSlop);  // 0.005 m
 
 std::string Num(double v) { return internal::FormatNumber(v); }
 
@@ -70,9 +75,9 @@ bool CheckConvexPolygon(const Poly& p, const std::string& path, bool require_ccw
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t j = (i + 1) % p.size();
     const double d = (p[j] - p[i]).norm();
-    if (d < kMinVertexSpacing) {
+    if (d < kMinPolygonEdge) {
       return Fail(error, Idx(path, j) + ": vertex is " + Fmt3(d) + " m from vertex " +
-                             std::to_string(i) + " (allowed: at least 0.005 m apart)");
+                             std::to_string(i) + " (allowed: at least 0.01 m apart)");
     }
   }
   const double area = SignedArea(p);
@@ -193,7 +198,7 @@ bool CheckObstacle(const Obstacle& o, const std::string& path, std::string* erro
     }
     for (std::size_t i = 1; i < w->points.size(); ++i) {
       const double len = (w->points[i] - w->points[i - 1]).norm();
-      if (len < kMinVertexSpacing) {
+      if (len < kMinWallSegment) {
         return Fail(error, Idx(path + ".points", i) + ": zero-length wall segment, " + Fmt3(len) +
                                " m from point " + std::to_string(i - 1) +
                                " (allowed: segments at least 0.005 m long)");
@@ -223,13 +228,61 @@ bool CheckObstacle(const Obstacle& o, const std::string& path, std::string* erro
   return true;
 }
 
+/// The pieces the world builder makes of a wall: one rectangle per segment and, at each
+/// corner, the filler of sim/internal/world_builder.cpp (a mitre up to a 90 degree turn, a
+/// bevel beyond, a disc of the half-thickness when the filler would be tiny).
+struct WallPieces {
+  std::vector<Poly> polys;
+  std::vector<std::pair<Vec2, double>> discs;  // centre, radius
+};
+
+WallPieces Pieces(const Wall& w) {
+  WallPieces out;
+  const std::size_t n = w.points.size();
+  const double h = 0.5 * w.thickness;
+  for (std::size_t i = 1; i < n; ++i) {
+    out.polys.push_back(SegmentPoly(w.points[i - 1], w.points[i], w.thickness));
+  }
+  auto joint = [&](const Vec2& p, const Vec2& d1, const Vec2& d2) {
+    const double phi = std::atan2(Cross(d1, d2), d1.dot(d2));
+    if (std::abs(phi) < 1e-9) return;
+    auto outer = [phi](const Vec2& d) {
+      return phi > 0.0 ? Vec2(d.y(), -d.x()) : Vec2(-d.y(), d.x());
+    };
+    const Vec2 a = p + h * outer(d1);
+    const Vec2 b = p + h * outer(d2);
+    const double turn = std::abs(phi);
+    Poly filler;
+    double min_edge = 0.0;
+    if (turn <= 0.5 * kPi) {
+      const Vec2 m = p + (h / std::cos(0.5 * turn)) * (outer(d1) + outer(d2)).normalized();
+      filler = {p, a, m, b};
+      min_edge = h * std::tan(0.5 * turn);
+    } else {
+      filler = {p, a, b};
+      min_edge = std::min(h, 2.0 * h * std::sin(0.5 * turn));
+    }
+    if (min_edge < kMinPolygonEdge) {
+      out.discs.emplace_back(p, h);
+    } else {
+      out.polys.push_back(Ccw(filler));
+    }
+  };
+  auto dir = [&](std::size_t i) { return (w.points[i + 1] - w.points[i]).normalized(); };
+  for (std::size_t j = 1; j + 1 < n; ++j) joint(w.points[j], dir(j - 1), dir(j));
+  if (n >= 4 && (w.points.front() - w.points.back()).norm() < 1e-6) {
+    joint(w.points.front(), dir(n - 2), dir(0));
+  }
+  return out;
+}
+
 /// Smallest gap between the placed body and obstacle `o` (<= 0: overlap).
 double BodyGap(const Poly& body, const Obstacle& o) {
   if (const auto* w = std::get_if<Wall>(&o)) {
+    const WallPieces pieces = Pieces(*w);
     double g = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 1; i < w->points.size(); ++i) {
-      g = std::min(g, PolyGap(body, SegmentPoly(w->points[i - 1], w->points[i], w->thickness)));
-    }
+    for (const Poly& p : pieces.polys) g = std::min(g, PolyGap(body, p));
+    for (const auto& [c, r] : pieces.discs) g = std::min(g, CircleGap(body, c, r));
     return g;
   }
   if (const auto* b = std::get_if<Box>(&o)) return PolyGap(body, BoxPoly(*b));
@@ -239,10 +292,12 @@ double BodyGap(const Poly& body, const Obstacle& o) {
 
 bool PointInside(const Vec2& p, const Obstacle& o) {
   if (const auto* w = std::get_if<Wall>(&o)) {
-    for (std::size_t i = 1; i < w->points.size(); ++i) {
-      if (EdgeSeparation(SegmentPoly(w->points[i - 1], w->points[i], w->thickness), p) < 0.0) {
-        return true;
-      }
+    const WallPieces pieces = Pieces(*w);
+    for (const Poly& q : pieces.polys) {
+      if (EdgeSeparation(q, p) < 0.0) return true;
+    }
+    for (const auto& [c, r] : pieces.discs) {
+      if ((p - c).norm() < r) return true;
     }
     return false;
   }
@@ -351,6 +406,16 @@ bool Scenario::Validate(std::string* error) const {
       !CheckConvexPolygon(robot.body_polygon, "robot.body_polygon", true, error)) {
     return false;
   }
+  {
+    // The fixture is the body moved inward by both skins; it must still be a polygon.
+    const Poly inset = internal::InsetConvex(BodyPolygon(robot), internal::kBodyInset);
+    if (!internal::IsConvex(inset, kMinPolygonEdge) || internal::SignedArea(inset) <= kMinArea) {
+      return Fail(error, std::string(robot.body_polygon.empty() ? "robot" : "robot.body_polygon") +
+                             ": the body is too small or too sharp for Box2D: moved inward by "
+                             "0.02 m (its contact skins) it is no longer a convex polygon with "
+                             "edges of 0.01 m (allowed: a larger or blunter body)");
+    }
+  }
   for (const auto& [planner_name, params] : planner_params) {
     if (!internal::CheckPlannerParams(planner_name, params, error)) return false;
   }
@@ -366,13 +431,13 @@ bool Scenario::Validate(std::string* error) const {
     const double gap = BodyGap(body, world.obstacles[i]);
     if (gap <= 0.0) {
       return Fail(error, Idx("world.obstacles", i) +
-                             ": overlaps the robot at the start pose (allowed: at least 0.02 m "
+                             ": overlaps the robot at the start pose (allowed: at least 0.005 m "
                              "clearance)");
     }
     if (gap < kMinStartClearance) {
       return Fail(error, Idx("world.obstacles", i) + ": is " + Fmt3(gap) +
-                             " m from the robot at the start pose (allowed: at least 0.02 m, "
-                             "below which Box2D already reports a contact)");
+                             " m from the robot at the start pose (allowed: at least 0.005 m, "
+                             "Box2D's contact tolerance)");
     }
   }
   for (std::size_t i = 0; i < world.obstacles.size(); ++i) {

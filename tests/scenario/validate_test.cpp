@@ -43,9 +43,10 @@ TEST(ValidateGeometry, DefaultsAreValid) {
 TEST(ValidateGeometry, BoxAheadOfTheFrontEdge) {
   // Box 0.2 wide: its left face is at centre - 0.1; the front edge at 0.65.
   EXPECT_EQ(ErrorWith(Box{Vec2(0.65 + 0.03 + 0.1, 0), Vec2(0.2, 0.2), 0}), "");  // gap 0.03
-  EXPECT_EQ(ErrorWith(Box{Vec2(0.65 + 0.01 + 0.1, 0), Vec2(0.2, 0.2), 0}),
-            "world.obstacles[0]: is 0.010 m from the robot at the start pose (allowed: at least "
-            "0.02 m, below which Box2D already reports a contact)");
+  EXPECT_EQ(ErrorWith(Box{Vec2(0.65 + 0.006 + 0.1, 0), Vec2(0.2, 0.2), 0}), "");  // 6 mm
+  EXPECT_EQ(ErrorWith(Box{Vec2(0.65 + 0.003 + 0.1, 0), Vec2(0.2, 0.2), 0}),
+            "world.obstacles[0]: is 0.003 m from the robot at the start pose (allowed: at least "
+            "0.005 m, Box2D's contact tolerance)");
   EXPECT_TRUE(Starts(ErrorWith(Box{Vec2(0.65 - 0.01 + 0.1, 0), Vec2(0.2, 0.2), 0}), kOverlap));
   // Exactly touching counts as overlap.
   EXPECT_TRUE(Starts(ErrorWith(Box{Vec2(0.65 + 0.1, 0), Vec2(0.2, 0.2), 0}), kOverlap));
@@ -58,9 +59,9 @@ TEST(ValidateGeometry, RotatedBoxNearTheCornerIsExact) {
   // for every d < 1, so only an exact test passes d = 0.53: gap 0.06 / sqrt(2) = 0.042 m.
   const double side = std::sqrt(2.0);
   EXPECT_EQ(ErrorWith(Box{Vec2(0.65 + 0.53, 0.4 + 0.53), Vec2(side, side), kPi / 4}), "");
-  // d = 0.51: gap 0.02 / sqrt(2) = 0.014 m, too close.
-  EXPECT_TRUE(Starts(ErrorWith(Box{Vec2(0.65 + 0.51, 0.4 + 0.51), Vec2(side, side), kPi / 4}),
-                     "world.obstacles[0]: is 0.014 m"));
+  // d = 0.502: gap 0.004 / sqrt(2) = 0.0028 m, too close.
+  EXPECT_TRUE(Starts(ErrorWith(Box{Vec2(0.65 + 0.502, 0.4 + 0.502), Vec2(side, side), kPi / 4}),
+                     "world.obstacles[0]: is 0.003 m"));
   // d = 0.49: the diamond's edge passes 0.02 / sqrt(2) = 0.014 m inside the corner.
   EXPECT_TRUE(
       Starts(ErrorWith(Box{Vec2(0.65 + 0.49, 0.4 + 0.49), Vec2(side, side), kPi / 4}), kOverlap));
@@ -69,7 +70,8 @@ TEST(ValidateGeometry, RotatedBoxNearTheCornerIsExact) {
 TEST(ValidateGeometry, CircleAgainstEdgesAndCorners) {
   const double r = 0.1;
   EXPECT_EQ(ErrorWith(Circle{Vec2(0.65 + r + 0.03, 0), r}), "");
-  EXPECT_TRUE(Starts(ErrorWith(Circle{Vec2(0.65 + r + 0.01, 0), r}), "world.obstacles[0]: is 0.010"));
+  EXPECT_TRUE(
+      Starts(ErrorWith(Circle{Vec2(0.65 + r + 0.002, 0), r}), "world.obstacles[0]: is 0.002"));
   EXPECT_TRUE(Starts(ErrorWith(Circle{Vec2(0.65 + r - 0.01, 0), r}), kOverlap));
   // Off the corner (0.65, 0.4) along the diagonal by k in x and y: distance k sqrt(2) - r.
   // k = 0.1: 0.1414 - 0.1 = 0.041 m, clear, though the circle's box touches the robot's.
@@ -89,6 +91,19 @@ TEST(ValidateGeometry, WallsAreThickRectanglesWithoutCaps) {
   EXPECT_EQ(ErrorWith(Wall{{Vec2(0.68, 0), Vec2(2, 0)}, 0.1}), "");
   // The second segment of a polyline comes down onto the robot.
   EXPECT_TRUE(Starts(ErrorWith(Wall{{Vec2(-1, 2), Vec2(0.3, 2), Vec2(0.3, 0.3)}, 0.1}), kOverlap));
+}
+
+TEST(ValidateGeometry, WallCornerFillerCounts) {
+  // A wall down to the corner (cx, cy) then right, h = 0.05: a left turn of 90 degrees whose
+  // outer side faces the robot. The segment rectangles leave the square
+  // [cx - h, cx] x [cy - h, cy] open; the world builder's mitre fills it.
+  auto corner = [](double cx, double cy) {
+    return Wall{{Vec2(cx, cy + 2), Vec2(cx, cy), Vec2(cx + 2, cy)}, 0.1};
+  };
+  // Mitre tip at (0.66, 0.41): sqrt(2) * 0.01 = 0.014 m from the robot's corner (0.65, 0.4).
+  EXPECT_EQ(ErrorWith(corner(0.71, 0.46)), "");
+  // Tip at (0.647, 0.397): only the filler reaches 3 mm into the robot's corner.
+  EXPECT_TRUE(Starts(ErrorWith(corner(0.697, 0.447)), kOverlap));
 }
 
 TEST(ValidateGeometry, PolygonsEitherWinding) {
@@ -121,6 +136,19 @@ TEST(ValidateGeometry, CustomBodyPolygonIsUsed) {
   EXPECT_FALSE(s.Validate(&error));
   EXPECT_TRUE(Starts(error, kOverlap)) << error;
   s.robot.body_polygon.clear();  // the default rectangle ends at 0.65: 0.15 m clear
+  EXPECT_TRUE(s.Validate(&error)) << error;
+}
+
+TEST(ValidateGeometry, BodyMustSurviveTheContactInset) {
+  Scenario s = Base();
+  std::string error;
+  // 3 cm wide: moved inward by 2 cm on each side nothing is left.
+  s.robot.geometry.width = 0.03;
+  s.robot.geometry.axle_track = 0.03;
+  EXPECT_FALSE(s.Validate(&error));
+  EXPECT_TRUE(Starts(error, "robot: the body is too small or too sharp for Box2D")) << error;
+  // 6 cm wide leaves a 2 cm wide fixture.
+  s.robot.geometry.width = 0.06;
   EXPECT_TRUE(s.Validate(&error)) << error;
 }
 
