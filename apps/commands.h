@@ -18,6 +18,8 @@ using CommandSetup = void (*)(CLI::App& app, int* exit_code);
 
 void AddRunCommand(CLI::App& app, int* exit_code);
 void AddListPlannersCommand(CLI::App& app, int* exit_code);
+void AddValidateCommand(CLI::App& app, int* exit_code);
+void AddRenderCommand(CLI::App& app, int* exit_code);
 void AddSuiteCommand(CLI::App& app, int* exit_code);
 void AddCheckCommand(CLI::App& app, int* exit_code);
 void AddGenerateCommand(CLI::App& app, int* exit_code);

@@ -117,7 +117,15 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   rec.planner_params = planner->Parameters();
   planner->Reset();
 
-  Simulation sim(scenario, seed);
+  std::unique_ptr<Simulation> sim_owner;
+  try {
+    sim_owner = std::make_unique<Simulation>(scenario, seed);
+  } catch (const std::exception& e) {
+    rec.outcome = Outcome::kError;
+    rec.message = std::string("cannot build the world: ") + e.what();
+    return rec;
+  }
+  Simulation& sim = *sim_owner;
   planners::PdController pd(scenario.controller);
   const double dt = scenario.physics.dt;
   const std::int64_t control_steps = StepsPer(scenario.controller.rate_hz, dt);
@@ -235,7 +243,12 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
             break;
         }
       }
-      sim.SetWheelSetpoints(Saturate(command, scenario.robot.wheel_max_speed));
+      const planners::WheelSpeeds setpoints = Saturate(command, scenario.robot.wheel_max_speed);
+      if (!std::isfinite(setpoints.left) || !std::isfinite(setpoints.right)) {
+        finish(Outcome::kError, "controller produced a non-finite wheel set-point");
+        break;
+      }
+      sim.SetWheelSetpoints(setpoints);
     }
 
     // 3. Physics.

@@ -1,0 +1,78 @@
+// `depbench render RUN.json... --out FILE.png`: redraws pictures from saved run folders.
+#include <filesystem>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "report/plot/plot.h"
+#include "report/run_json.h"
+
+namespace depbench::apps {
+namespace {
+
+struct RenderArgs {
+  std::vector<std::string> runs;
+  std::string out;
+  bool timeseries = false;
+  int width_px = 1600;
+  bool force = false;
+};
+
+int Render(const RenderArgs& args) {
+  std::vector<sim::Scenario> scenarios(args.runs.size());
+  std::vector<sim::RunRecord> records(args.runs.size());
+  std::string error;
+  for (std::size_t i = 0; i < args.runs.size(); ++i) {
+    if (!report::ReadRunDirectory(args.runs[i], &scenarios[i], &records[i], &error)) {
+      return BadInput(error);
+    }
+    if (scenarios[i].name != scenarios[0].name) {
+      return BadInput(args.runs[i] + ": scenario '" + scenarios[i].name + "' differs from '" +
+                      scenarios[0].name + "' of " + args.runs[0] + " (a comparison needs one map)");
+    }
+  }
+  if (args.timeseries && args.runs.size() != 1) {
+    return BadInput("--timeseries draws one run; give exactly one RUN.json");
+  }
+  std::error_code ec;
+  if (!args.force && std::filesystem::exists(args.out, ec)) {
+    return BadInput(args.out + ": exists; pass --force to overwrite it");
+  }
+  report::PlotOptions options;
+  options.width_px = args.width_px;
+  if (!options.Validate(&error)) return BadInput("--width: " + error);
+  std::vector<unsigned char> png;
+  bool ok = false;
+  if (args.timeseries) {
+    ok = report::RenderTimeSeriesPng(records[0], options, &png, &error);
+  } else if (records.size() == 1) {
+    ok = report::RenderTrajectoryPng(scenarios[0], records[0], options, &png, &error);
+  } else {
+    std::vector<const sim::RunRecord*> runs;
+    for (const sim::RunRecord& r : records) runs.push_back(&r);
+    ok = report::RenderComparisonPng(scenarios[0], runs, options, &png, &error);
+  }
+  if (!ok || !report::WritePngFile(args.out, png, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;
+  }
+  std::cout << "wrote " << args.out << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRenderCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Redraw from saved runs: one RUN.json gives its trajectory picture, several (of one "
+      "scenario) a side-by-side comparison; --timeseries the speed/clearance/planner-time plot.");
+  cmd->add_option("runs", args->runs, "run.json files written by `run` or `suite`")->required();
+  cmd->add_option("--out,-o", args->out, "PNG file to write")->required();
+  cmd->add_flag("--timeseries", args->timeseries, "Draw the time series of one run instead");
+  cmd->add_option("--width", args->width_px, "Picture width in pixels (default 1600)");
+  cmd->add_flag("--force", args->force, "Overwrite an existing PNG");
+  cmd->callback([args, exit_code] { *exit_code = Render(*args); });
+}
+
+}  // namespace depbench::apps
