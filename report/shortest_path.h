@@ -56,8 +56,9 @@ struct ShortestPathConfig {
   /// Radius by which obstacles are grown (the robot as a disc around its axle centre), metres.
   /// Absent: the robot's half-width (0.4 m for the paper's robot), the suggestion.
   std::optional<double> inflation_radius;
-  /// Refuse grids larger than this many cells (memory guard: 16 M cells is about 260 MB).
-  std::int64_t max_cells = 16'000'000;
+  /// Refuse grids larger than this many cells. The search keeps about 27 bytes per cell, so
+  /// 8 M cells (a 140 m x 140 m map at 0.05 m) is about 220 MB: a memory guard.
+  std::int64_t max_cells = 8'000'000;
 
   bool Validate(std::string* error) const;
 };
