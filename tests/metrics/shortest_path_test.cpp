@@ -58,6 +58,16 @@ TEST(DistanceToObstacles, BoxCircleWallPolygon) {
   EXPECT_EQ(DistanceToObstacles(hp, Vec2(2.008, -0.001)), 0.0);
   EXPECT_GT(DistanceToObstacles(hp, Vec2(2.099, -0.099)), 0.05);
 
+  // A closed room outline also gets a mitred corner at its first point: (-0.05, -0.05) lies
+  // outside both rectangles meeting at (0, 0) and inside the corner filler up to (-0.1, -0.1);
+  // (-0.2, -0.2) is |(0.1, 0.1)| = 0.141421 from that sharp corner.
+  Scenario room = World({-10, -10}, {10, 10}, {2, 2}, {3, 3});
+  room.world.obstacles.push_back(
+      Wall{{Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4), Vec2(0, 0)}, 0.2});
+  EXPECT_EQ(DistanceToObstacles(room, Vec2(-0.05, -0.05)), 0.0);
+  EXPECT_NEAR(DistanceToObstacles(room, Vec2(-0.2, -0.2)), std::sqrt(0.02), 1e-12);
+  EXPECT_NEAR(DistanceToObstacles(room, Vec2(2, 2)), 1.9, 1e-12);  // inner faces at 0.1, 3.9
+
   Scenario p = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
   // Clockwise triangle (either winding is allowed).
   p.world.obstacles.push_back(Polygon{{Vec2(0, 3), Vec2(2, 3), Vec2(1, 4)}});
