@@ -25,9 +25,11 @@ struct VphConfig {
   /// half of the body, the half that meets obstacles when driving forward.
   double r_safety_factor = 1.25;
   /// Safety distance D_f, metres: a direction is free when its enlarged obstacle distance is
-  /// at least D_f (step 2). 1.5 makes R + D_f = 2.0 m, DEP's detection radius d_max, so both
-  /// planners react to the same obstacles (those within 2 m of the LiDAR).
-  double d_f = 1.5;
+  /// at least D_f (step 2). 1.0 = lookahead: the robot's disc can travel at least as far as
+  /// the target handed to the controller. (1.5, i.e. R + D_f = DEP's d_max = 2 m, was tried
+  /// first and leaves a dead zone at a 1.8 m corridor's corner where neither the way ahead nor
+  /// the side opening is free; the paper's VPH did turn its corridor's corners. docs/vph.md.)
+  double d_f = 1.0;
   /// Growth of D_f with speed, seconds: D_f = d_f + d_f_speed_gain * v, v the speed estimated
   /// from odometry. 0 (off): the paper gives no such term, and at the controller's 0.225 m/s
   /// a 1 s gain would only add 0.2 m.
@@ -35,7 +37,7 @@ struct VphConfig {
   /// Minimum valley width W_max as an ANGLE, radians (a valley of n beams is n * 2pi/N wide).
   /// An angle, not a width at a distance: the enlargement already subtracts the robot's size,
   /// so a width would count it twice. 10 deg (0.1745): at the defaults a 1.5 m wide corridor
-  /// (DEP's C_min) gives a valley of about 15 deg, so every corridor DEP accepts is kept,
+  /// (DEP's C_min) gives a valley of 21 deg, so every corridor DEP accepts is kept,
   /// while slivers of a few beams between enlarged obstacles are not.
   double w_max = 10.0 * std::numbers::pi / 180.0;
   /// Valley clipping of Sec. 4.2 (1 = on, the paper's comparison; 0 = off, `vph_noclip`).
@@ -58,9 +60,17 @@ struct VphConfig {
   /// leaving open straights at full speed.
   double a_brake = 0.05;
   /// Target distance from the axle along the chosen direction, metres: min(D_sel, lookahead),
-  /// at least 0.1. 1.0: past the body's front (0.65 m) and inside D_f, so the target lies in
+  /// at least 0.1. 1.0: past the body's front (0.65 m) and equal to D_f, so the target lies in
   /// space the histogram says is free.
   double lookahead = 1.0;
+  /// A target more than this far off the heading (radians, seen from the axle) is approached
+  /// by turning on the spot (Motion::kRotateInPlace) until it lies within align_angle, then
+  /// tracked. Not VPH's: the same rule and defaults as DEP's (dep.h), so that both planners
+  /// hand the shared controller their choice the same way and the comparison isolates the
+  /// choice itself. pi/2; pi switches it off.
+  double rotate_in_place_angle = 0.5 * std::numbers::pi;
+  /// See rotate_in_place_angle. 0.2 rad, as DEP. At most rotate_in_place_angle.
+  double align_angle = 0.2;
 
   /// False with a message naming the field, its value and the allowed range.
   bool Validate(std::string* error) const;

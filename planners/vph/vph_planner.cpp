@@ -27,19 +27,20 @@ bool FiniteAtLeast(double v, double lo) { return std::isfinite(v) && v >= lo; }
 // Every VphConfig field as a double, so the ParamBinding machinery can reach it.
 struct Shadow {
   double r_safety_factor, d_f, d_f_speed_gain, w_max, clip, clip_angle, k1, k2, v_max, a_brake,
-      lookahead;
+      lookahead, rotate_in_place_angle, align_angle;
 };
 
 Shadow ToShadow(const VphConfig& c) {
   return {c.r_safety_factor, c.d_f, c.d_f_speed_gain, c.w_max, c.clip ? 1.0 : 0.0,
-          c.clip_angle, c.k1, c.k2, c.v_max, c.a_brake, c.lookahead};
+          c.clip_angle, c.k1, c.k2, c.v_max, c.a_brake, c.lookahead, c.rotate_in_place_angle,
+          c.align_angle};
 }
 
-std::array<ParamBinding, 11> Bindings(Shadow& s) {
+std::array<ParamBinding, 13> Bindings(Shadow& s) {
   return {{
       {"r_safety_factor", &s.r_safety_factor,
        "R = robot half-width * this (dimensionless), default 1.25"},
-      {"d_f", &s.d_f, "safety distance D_f: free when enlarged distance >= D_f, m, default 1.5"},
+      {"d_f", &s.d_f, "safety distance D_f: free when enlarged distance >= D_f, m, default 1.0"},
       {"d_f_speed_gain", &s.d_f_speed_gain, "D_f grows by this * speed, s, default 0 (off)"},
       {"w_max", &s.w_max, "minimum valley width W_max (an angle), rad, default 0.1745 (10 deg)"},
       {"clip", &s.clip, "valley clipping of Sec. 4.2, 0 or 1, default 1"},
@@ -50,6 +51,9 @@ std::array<ParamBinding, 11> Bindings(Shadow& s) {
       {"v_max", &s.v_max, "speed cap ceiling, m/s, default 0.225"},
       {"a_brake", &s.a_brake, "deceleration of v = sqrt(2 a D), m/s^2, default 0.05"},
       {"lookahead", &s.lookahead, "target distance from the axle, m, default 1.0"},
+      {"rotate_in_place_angle", &s.rotate_in_place_angle,
+       "turn on the spot when the target is further off the heading, rad, default pi/2"},
+      {"align_angle", &s.align_angle, "turning on the spot ends within this, rad, default 0.2"},
   }};
 }
 
@@ -63,7 +67,8 @@ class VphPlanner final : public Planner {
     if (!ApplyParams(bindings, params, error)) return false;
     if (s.clip != 0.0 && s.clip != 1.0) return Fail(error, "clip", s.clip, "0 or 1");
     VphConfig next{s.r_safety_factor, s.d_f, s.d_f_speed_gain, s.w_max, s.clip == 1.0,
-                   s.clip_angle, s.k1, s.k2, s.v_max, s.a_brake, s.lookahead};
+                   s.clip_angle, s.k1, s.k2, s.v_max, s.a_brake, s.lookahead,
+                   s.rotate_in_place_angle, s.align_angle};
     if (!next.Validate(error)) return false;
     config_ = next;
     return true;
@@ -80,6 +85,7 @@ class VphPlanner final : public Planner {
     last_position_ = Vec2::Zero();
     last_time_s_ = 0.0;
     speed_mps_ = 0.0;
+    rotating_ = false;
   }
 
   PlannerOutput Plan(const PlannerInput& in) override;
@@ -88,6 +94,9 @@ class VphPlanner final : public Planner {
 
  private:
   void EstimateSpeed(const Pose2& pose, double time_s);
+  // Turn on the spot toward a target `bearing` rad off the heading (seen from the axle)?
+  // With hysteresis: once turning, until within align_angle (DEP's rule, see vph.h).
+  Motion TurnOrTrack(double bearing);
 
   VphConfig config_;
   PlanDiagnostics diag_;
@@ -101,7 +110,14 @@ class VphPlanner final : public Planner {
   Vec2 last_position_ = Vec2::Zero();
   double last_time_s_ = 0.0;
   double speed_mps_ = 0.0;
+  bool rotating_ = false;  // turning on the spot until within align_angle
 };
+
+Motion VphPlanner::TurnOrTrack(double bearing) {
+  rotating_ = std::abs(bearing) >
+              (rotating_ ? config_.align_angle : config_.rotate_in_place_angle);
+  return rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
+}
 
 void VphPlanner::EstimateSpeed(const Pose2& pose, double time_s) {
   if (!std::isfinite(time_s)) return;
@@ -173,6 +189,8 @@ PlannerOutput VphPlanner::Plan(const PlannerInput& in) {
     diag_.chosen_direction = theta_goal;
     out.target = in.goal.position();
     out.target_is_goal = true;
+    const Vec2 to_goal = ToLocal(in.pose, in.goal.position());
+    out.motion = TurnOrTrack(to_goal.norm() > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : 0.0);
     out.speed_cap_mps =
         vph::SpeedCap(config_.v_max, config_.a_brake, std::min(free_to_goal, free_ahead));
     return out;
@@ -190,6 +208,7 @@ PlannerOutput VphPlanner::Plan(const PlannerInput& in) {
     diag_.mode = "valley";
     diag_.chosen_direction = theta;
     out.target = along(theta, std::max(kMinTargetDistance, std::min(d_sel, config_.lookahead)));
+    out.motion = TurnOrTrack(theta);  // the target lies at bearing theta from the axle
     out.speed_cap_mps =
         vph::SpeedCap(config_.v_max, config_.a_brake, std::min(d_sel, free_ahead));
     return out;
@@ -202,6 +221,7 @@ PlannerOutput VphPlanner::Plan(const PlannerInput& in) {
   out.target = along(theta, config_.lookahead);
   out.motion = Motion::kRotateInPlace;
   out.speed_cap_mps = 0.0;
+  rotating_ = true;  // as DEP's fallback: once a valley opens, turn until aligned with it
   return out;
 }
 
@@ -228,6 +248,11 @@ bool VphConfig::Validate(std::string* error) const {
     return Fail(error, "a_brake", a_brake, "a finite deceleration > 0 m/s^2");
   if (!std::isfinite(lookahead) || lookahead < kMinTargetDistance || lookahead > 12.0)
     return Fail(error, "lookahead", lookahead, "a distance in [0.1, 12] m");
+  if (!std::isfinite(rotate_in_place_angle) || rotate_in_place_angle <= 0.0 ||
+      rotate_in_place_angle > kPi)
+    return Fail(error, "rotate_in_place_angle", rotate_in_place_angle, "an angle in (0, pi] rad");
+  if (!std::isfinite(align_angle) || align_angle <= 0.0 || align_angle > rotate_in_place_angle)
+    return Fail(error, "align_angle", align_angle, "an angle in (0, rotate_in_place_angle] rad");
   return true;
 }
 

@@ -44,8 +44,8 @@ bool Finite(const PlannerOutput& out) {
 
 // A wall ahead: beams 350..10 at 0.9 m. D = 0.9 - 0.5 = 0.4 over 350 - 33 .. 10 + 33
 // (asin(0.5 / 0.9) = 33.75 deg -> 33 beams), so beams 317..43 are blocked and the one
-// valley is 44..316. Its edges see 12 m: clip asin(2 / 12) = 9.59 deg -> 10 beams a side,
-// leaving 54..306. The robot is at (1, 2) facing +y; the goal is 10 m ahead, 1 m right
+// valley is 44..316. Its edges see 12 m: clip asin((0.5 + 1.0) / 12) = 7.18 deg -> 8 beams
+// a side, leaving 52..308. The robot is at (1, 2) facing +y; the goal is 10 m ahead, 1 m right
 // (robot frame (10, -1) -> odometry (2, 12)); from the LiDAR it is at (9.65, -1), bearing
 // -5.92 deg, behind the wall (free 0.4 m < 9.70 m), so no goal mode.
 Call WallAhead() {
@@ -68,9 +68,9 @@ TEST(VphPlanner, RegisteredWithAndWithoutClipping) {
 
 TEST(VphPlanner, DefaultsAreTheDocumentedOnes) {
   const ParamMap p = Vph()->Parameters();
-  EXPECT_EQ(p.size(), 11u);
+  EXPECT_EQ(p.size(), 13u);
   EXPECT_EQ(p.at("r_safety_factor"), 1.25);
-  EXPECT_EQ(p.at("d_f"), 1.5);
+  EXPECT_EQ(p.at("d_f"), 1.0);
   EXPECT_EQ(p.at("d_f_speed_gain"), 0.0);
   EXPECT_NEAR(p.at("w_max"), 10.0 * kDeg, 1e-15);
   EXPECT_EQ(p.at("clip_angle"), 0.0);
@@ -79,6 +79,8 @@ TEST(VphPlanner, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(p.at("v_max"), 0.225);
   EXPECT_EQ(p.at("a_brake"), 0.05);
   EXPECT_EQ(p.at("lookahead"), 1.0);
+  EXPECT_NEAR(p.at("rotate_in_place_angle"), kPi / 2.0, 1e-15);
+  EXPECT_EQ(p.at("align_angle"), 0.2);
   std::string error;
   EXPECT_TRUE(VphConfig{}.Validate(&error)) << error;
 }
@@ -95,15 +97,15 @@ TEST(VphPlanner, ValleyModeClipsAndPicksTheGoalSide) {
   ASSERT_EQ(d.valleys.size(), 1u);
   EXPECT_EQ(d.valleys[0], std::make_pair(44, 316));
   ASSERT_EQ(d.valleys_clipped.size(), 1u);
-  EXPECT_EQ(d.valleys_clipped[0], std::make_pair(54, 306));
-  // Cost (deg): 306 = -54: 54 + 1.2 * 48.08 = 111.7; 54: 54 + 1.2 * 59.92 = 125.9. -> -54 deg.
-  EXPECT_NEAR(d.chosen_direction, -54.0 * kDeg, 1e-12);
+  EXPECT_EQ(d.valleys_clipped[0], std::make_pair(52, 308));
+  // Cost (deg): 308 = -52: 52 + 1.2 * 46.08 = 107.3; 52: 52 + 1.2 * 57.92 = 121.5. -> -52 deg.
+  EXPECT_NEAR(d.chosen_direction, -52.0 * kDeg, 1e-12);
   EXPECT_EQ(out.motion, Motion::kTrack);
   EXPECT_FALSE(out.target_is_goal);
-  // Target 1.0 m (min(11.5, lookahead)) from the axle at -54 deg: robot frame
-  // (0.5878, -0.8090); rotated by +90 deg and moved to (1, 2): (1.8090, 2.5878).
-  EXPECT_NEAR(out.target.x(), 1.0 + std::sin(54.0 * kDeg), 1e-12);
-  EXPECT_NEAR(out.target.y(), 2.0 + std::cos(54.0 * kDeg), 1e-12);
+  // Target 1.0 m (min(11.5, lookahead)) from the axle at -52 deg: robot frame
+  // (0.6157, -0.7880); rotated by +90 deg and moved to (1, 2): (1.7880, 2.6157).
+  EXPECT_NEAR(out.target.x(), 1.0 + std::sin(52.0 * kDeg), 1e-12);
+  EXPECT_NEAR(out.target.y(), 2.0 + std::cos(52.0 * kDeg), 1e-12);
   // Speed: D = min(D_sel 11.5, D ahead 0.4) = 0.4 -> sqrt(2 * 0.05 * 0.4) = 0.2 m/s.
   EXPECT_NEAR(out.speed_cap_mps, 0.2, 1e-12);
 }
@@ -145,18 +147,18 @@ TEST(VphPlanner, GoalModeWhenNothingLiesBeforeTheGoal) {
   EXPECT_EQ(p->diagnostics().valleys, (std::vector<std::pair<int, int>>{{0, 359}}));
 }
 
-// All beams at 1.0 m except 60..120 at 1.9 m. 1.0 m beams block +/- 30 with D = 0.5; 1.9 m
-// beams block +/- 15 (asin(0.5 / 1.9) = 15.26 deg) with D = 1.4. Beam 90 is 31 beams from the
-// nearest 1.0 m beams (59, 121), so only it keeps D = 1.4: the freest, but < D_f = 1.5.
+// All beams at 1.0 m except 60..120 at 1.4 m. 1.0 m beams block +/- 30 with D = 0.5; 1.4 m
+// beams block +/- 20 (asin(0.5 / 1.4) = 20.92 deg) with D = 0.9. Beam 90 is 31 beams from the
+// nearest 1.0 m beams (59, 121), so only it keeps D = 0.9: the freest, but < D_f = 1.0.
 TEST(VphPlanner, NoFreeDirectionTurnsInPlaceTowardTheFreestSide) {
   auto p = Vph();
   Call c;
   c.scan = UniformScan(360, 1.0);
-  SetBeams(&c.scan, 60, 120, 1.9);
+  SetBeams(&c.scan, 60, 120, 1.4);
   const PlannerOutput out = c.Run(*p);
   const PlanDiagnostics& d = p->diagnostics();
   EXPECT_STREQ(d.mode, "turn-freest");
-  EXPECT_NEAR(d.histogram[90], 1.4, 1e-12);
+  EXPECT_NEAR(d.histogram[90], 0.9, 1e-12);
   EXPECT_NEAR(d.histogram[89], 0.5, 1e-12);
   EXPECT_NEAR(d.histogram[91], 0.5, 1e-12);
   EXPECT_TRUE(d.valleys.empty());
@@ -192,7 +194,8 @@ TEST(VphPlanner, ConfigureRejectsBadParametersAndChangesNothing) {
   const std::vector<std::pair<std::string, double>> bad = {
       {"clip", 0.5},          {"lookahead", 0.05},   {"r_safety_factor", 0.9},
       {"a_brake", kNaN},      {"w_max", 7.0},        {"clip_angle", 2.0},
-      {"v_max", 0.0},         {"d_f_speed_gain", -1.0}, {"k2", kInf}};
+      {"v_max", 0.0},         {"d_f_speed_gain", -1.0}, {"k2", kInf},
+      {"rotate_in_place_angle", 4.0}, {"align_angle", 1.6}};
   for (const auto& [name, value] : bad) {
     error.clear();
     EXPECT_FALSE(p->Configure({{name, value}}, &error)) << name;
@@ -205,13 +208,13 @@ TEST(VphPlanner, ConfigureRejectsBadParametersAndChangesNothing) {
   EXPECT_EQ(p->Parameters().at("d_f"), 1.0);
 }
 
-// d_f_speed_gain = 4 s. All beams at 2.5 m: D = 2.0 everywhere. Cycle 1 (t = 0, at rest):
-// D_f = 1.5, all free. Cycle 2 (t = 1 s, 0.25 m further): v = 0.25 m/s, D_f = 1.5 + 4 * 0.25
-// = 2.5 > 2.0, nothing free. After Reset the speed history is gone: cycle 2 alone is free.
+// d_f_speed_gain = 8 s. All beams at 2.5 m: D = 2.0 everywhere. Cycle 1 (t = 0, at rest):
+// D_f = 1.0, all free. Cycle 2 (t = 1 s, 0.25 m further): v = 0.25 m/s, D_f = 1.0 + 8 * 0.25
+// = 3.0 > 2.0, nothing free. After Reset the speed history is gone: cycle 2 alone is free.
 TEST(VphPlanner, SpeedDependentSafetyDistanceAndResetDeterminism) {
   auto p = Vph();
   std::string error;
-  ASSERT_TRUE(p->Configure({{"d_f_speed_gain", 4.0}}, &error)) << error;
+  ASSERT_TRUE(p->Configure({{"d_f_speed_gain", 8.0}}, &error)) << error;
   Call c1;
   c1.scan = UniformScan(360, 2.5);
   c1.goal = Pose2{20.0, 0.0, 0.0};
@@ -312,6 +315,26 @@ TEST(VphPlanner, DegenerateInputsGiveFiniteOutput) {
       EXPECT_TRUE(Finite(c.Run(*p))) << n << " beams";
     }
   }
+}
+
+// Targets far off the heading are first turned to on the spot (DEP's rule): open scan, goal
+// 20 m away (beyond the 11.5 m free: valley mode, the chosen direction is the goal bearing).
+TEST(VphPlanner, TurnsOnTheSpotTowardTargetsBehindWithHysteresis) {
+  auto p = Vph();
+  Call c;
+  c.robot.lidar_mount.x = 0.0;  // LiDAR on the axle: goal bearings are the same from both
+  auto bearing_goal = [&](double deg) {
+    c.goal = Pose2{20.0 * std::cos(deg * kDeg), 20.0 * std::sin(deg * kDeg), 0.0};
+    return c.Run(*p);
+  };
+  EXPECT_EQ(bearing_goal(100.0).motion, Motion::kRotateInPlace);  // 100 deg > 90 deg
+  EXPECT_NEAR(p->diagnostics().chosen_direction, 100.0 * kDeg, 1e-12);
+  EXPECT_EQ(bearing_goal(30.0).motion, Motion::kRotateInPlace);  // turning: 30 deg > 0.2 rad
+  EXPECT_EQ(bearing_goal(10.0).motion, Motion::kTrack);          // 10 deg < 0.2 rad (11.5 deg)
+  EXPECT_EQ(bearing_goal(30.0).motion, Motion::kTrack);          // not turning: 30 < 90 deg
+  bearing_goal(100.0);
+  p->Reset();  // forgets that it was turning
+  EXPECT_EQ(bearing_goal(30.0).motion, Motion::kTrack);
 }
 
 TEST(VphPlanner, RandomGarbageScansGiveFiniteOutput) {

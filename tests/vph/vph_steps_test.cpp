@@ -180,12 +180,12 @@ TEST(VphValleys, MinimumWidthIsAnAngle) {
 }
 
 // The default W_max (10 deg) must keep a 1.5 m wide corridor (DEP's C_min = 0.8 + 2 * 0.35),
-// as vph.h claims. LiDAR on the axis, walls at y = +/- 0.75, R = 0.5, D_f = 1.5, 1 deg beams.
-// Wall point at bearing psi: d = 0.75 / sin(psi); it blocks (D = d - 0.5 < 1.5) only when
-// d < 2, i.e. psi > asin(0.375) = 22.02 deg, and its window reaches down to
-// psi - asin(0.5 sin(psi) / 0.75). psi = 23: d = 1.9195, window 15.10 deg -> down to 7.90 deg,
-// so beam 8 is blocked; psi = 24: 24 - 15.73 = 8.27; larger psi reach less far down. Beam 7
-// is free: the valley is beams -7..7, 15 beams = 15 deg >= 10 deg.
+// as vph.h claims. LiDAR on the axis, walls at y = +/- 0.75, R = 0.5, D_f = 1.0, 1 deg beams.
+// Wall point at bearing psi: d = 0.75 / sin(psi); it blocks (D = d - 0.5 < 1.0) only when
+// d < 1.5, i.e. psi > 30 deg, and its window reaches down to psi - asin(0.5 sin(psi) / 0.75),
+// which grows with psi. psi = 31: d = 1.4562, window asin(0.3433) = 20.08 deg -> down to
+// 10.92 deg, so beam 11 is blocked and beam 10 free: the valley is beams -10..10, 21 beams =
+// 21 deg >= 10 deg.
 TEST(VphValleys, DefaultMinimumWidthKeepsAOnePointFiveMetreCorridor) {
   Scan scan = UniformScan(360);
   for (int i = 0; i < 360; ++i) {
@@ -194,17 +194,17 @@ TEST(VphValleys, DefaultMinimumWidthKeepsAOnePointFiveMetreCorridor) {
   }
   const std::vector<double> h = Enlarged(scan, 0.5);
   std::vector<Valley> v, kept;
-  FindValleys(h, 1.5, &v);
+  FindValleys(h, 1.0, &v);
   KeepWideValleys(v, 360, 10.0 * kDeg, &kept);
   ASSERT_EQ(kept.size(), 2u);  // ahead and behind (the corridor is symmetric)
-  EXPECT_EQ(kept[0], Valley(173, 187));
-  EXPECT_EQ(kept[1], Valley(353, 7));
-  EXPECT_EQ(ValleyLength(kept[1], 360), 15);
-  // Clipping: the edge beams see the walls at 0.75 / sin(7 deg) = 6.154 m; asin(2 / 6.154)
-  // = 18.96 deg -> 19 beams a side > 15: the valley keeps its centre, 353 + 7 = beam 0.
+  EXPECT_EQ(kept[0], Valley(170, 190));
+  EXPECT_EQ(kept[1], Valley(350, 10));
+  EXPECT_EQ(ValleyLength(kept[1], 360), 21);
+  // Clipping: the edge beams see the walls at 0.75 / sin(10 deg) = 4.319 m; asin(1.5 / 4.319)
+  // = 20.32 deg -> 21 beams a side > 21: the valley keeps its centre, 350 + 10 = beam 0.
   std::vector<double> r;
   SanitizeRanges(scan, &r);
-  EXPECT_EQ(ClipValley(kept[1], r, 0.5, 1.5, 0.0), Valley(0, 0));
+  EXPECT_EQ(ClipValley(kept[1], r, 0.5, 1.0, 0.0), Valley(0, 0));
 }
 
 // ---- Step 4: clipping ----
