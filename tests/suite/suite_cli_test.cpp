@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "report/atomic_file.h"
+#include "report/gate.h"
+#include "report/suite_io.h"
 #include "report/suite_summary.h"
 
 namespace depbench::report {
@@ -162,6 +164,72 @@ TEST_F(SuiteCli, KilledSuiteResumesToTheSameSummary) {
   // No temporary or half-written file is left anywhere.
   for (const auto& e : fs::recursive_directory_iterator(out)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+  }
+}
+
+// The committed baseline against summaries made from it: every group at its lowest passing
+// count passes (exit 0); one success fewer in one group, or a group left out, fails (exit 1).
+TEST_F(SuiteCli, CommittedBaselineGatesAsDocumented) {
+  const std::string baseline_path = std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/baselines/ci.yaml";
+  Baseline baseline;
+  std::string error;
+  ASSERT_TRUE(LoadBaselineFile(baseline_path, &baseline, &error)) << error;
+  ASSERT_FALSE(baseline.entries.empty());
+  constexpr int kTrials = 15;  // scenarios/suites/ci.yaml
+  json summary = {{"suite", "ci"}, {"groups", json::array()}};
+  int lowered = -1;
+  for (const BaselineEntry& e : baseline.entries) {
+    const int s = MinPassingSuccesses(kTrials, e.min_success_rate);
+    if (lowered < 0 && s > 0) lowered = static_cast<int>(summary["groups"].size());
+    summary["groups"].push_back({{"planner", e.planner}, {"scenario", e.scenario}, {"n", kTrials},
+                                 {"successes", s},
+                                 {"time_s", {{"median", e.max_median_time_s.value_or(1.0)}}}});
+  }
+  ASSERT_GE(lowered, 0) << "the baseline should have a group with a non-zero minimum";
+  auto check = [&](const json& j) {
+    std::ofstream(dir_ / "summary.json") << j.dump();
+    return Cli("check " + (dir_ / "summary.json").string() + " --baseline " + baseline_path +
+               " --junit " + (dir_ / "junit.xml").string());
+  };
+  EXPECT_EQ(check(summary), 0) << Stderr();
+  json low = summary;
+  low["groups"][lowered]["successes"] = low["groups"][lowered]["successes"].get<int>() - 1;
+  EXPECT_EQ(check(low), 1);
+  std::string out;
+  ReadFile((dir_ / "stdout.txt").string(), &out, nullptr);
+  EXPECT_NE(out.find("REGRESSED"), std::string::npos) << out;
+  if (std::system("command -v xmllint > /dev/null 2>&1") == 0) {
+    EXPECT_EQ(std::system(("xmllint --noout " + (dir_ / "junit.xml").string()).c_str()), 0);
+  }
+  std::string xml;
+  ReadFile((dir_ / "junit.xml").string(), &xml, nullptr);
+  EXPECT_NE(xml.find("failures=\"1\""), std::string::npos) << xml;
+  json missing = summary;
+  missing["groups"].erase(missing["groups"].begin());
+  EXPECT_EQ(check(missing), 1);
+  // Bad input is exit 2: a summary that is not JSON, a baseline that is not valid.
+  std::ofstream(dir_ / "summary.json") << "{";
+  EXPECT_EQ(Cli("check " + (dir_ / "summary.json").string() + " --baseline " + baseline_path), 2);
+  std::ofstream(dir_ / "b.yaml") << "groups:\n  - {planner: dep, scenario: u, min_success: 1}\n";
+  std::ofstream(dir_ / "summary.json") << summary.dump();
+  EXPECT_EQ(Cli("check " + (dir_ / "summary.json").string() + " --baseline " +
+                (dir_ / "b.yaml").string()), 2);
+  EXPECT_NE(Stderr().find("b.yaml:2:33: groups[0].min_success: unknown key"), std::string::npos)
+      << Stderr();
+}
+
+// The bundled suites load (the paper's scenario files may still be missing in a checkout
+// that predates them; then that suite is skipped, not failed).
+TEST(BundledSuites, Load) {
+  const std::string root = std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/suites/";
+  Suite s;
+  std::string error;
+  ASSERT_TRUE(LoadSuiteFile(root + "ci.yaml", &s, &error)) << error;
+  EXPECT_EQ(s.planners.size(), 2u);
+  EXPECT_EQ(s.scenarios.size(), 3u);
+  const std::string paper_file = std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_1_course.yaml";
+  if (fs::exists(paper_file)) {
+    EXPECT_TRUE(LoadSuiteFile(root + "paper.yaml", &s, &error)) << error;
   }
 }
 

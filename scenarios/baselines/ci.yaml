@@ -1,0 +1,26 @@
+# Baseline of scenarios/suites/ci.yaml for `depbench check` (docs/suites.md, "The gate").
+#
+# Measured: `depbench suite scenarios/suites/ci.yaml -j 2` at commit of this file (15 trials
+# per group; the measured count is in each comment). How each number was chosen:
+#   min_success_rate  = the measured rate less 0.10, rounded down to a multiple of 0.05, and
+#                       never below 0. The gate already forgives noise (a group fails only when
+#                       its Wilson upper bound is below the minimum); the 0.10 also absorbs the
+#                       reshuffling of outcomes that a new compiler or library version causes.
+#                       With n = 15 the lowest passing count is given in each comment.
+#   max_median_time_s = 1.25 x the measured median simulated time of successful runs, rounded
+#                       up to a whole second (simulated time: the same on every machine).
+# Groups measured at 0 successes are kept with min_success_rate 0: they cannot regress, but a
+# group that disappears from the summary still fails the gate.
+groups:
+  # measured 6/15 = 0.400, median time 46.99 s; passes with >= 2/15
+  - {planner: dep, scenario: clutter, min_success_rate: 0.30, max_median_time_s: 59}
+  # measured 0/15 = 0.000; passes with >= 0/15
+  - {planner: dep, scenario: l_corridor, min_success_rate: 0.00}
+  # measured 0/15 = 0.000; passes with >= 0/15
+  - {planner: dep, scenario: u_shape, min_success_rate: 0.00}
+  # measured 13/15 = 0.867, median time 50.40 s; passes with >= 8/15
+  - {planner: vph, scenario: clutter, min_success_rate: 0.75, max_median_time_s: 63}
+  # measured 13/15 = 0.867, median time 33.24 s; passes with >= 8/15
+  - {planner: vph, scenario: l_corridor, min_success_rate: 0.75, max_median_time_s: 42}
+  # measured 6/15 = 0.400, median time 55.49 s; passes with >= 2/15
+  - {planner: vph, scenario: u_shape, min_success_rate: 0.30, max_median_time_s: 70}
