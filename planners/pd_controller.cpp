@@ -19,8 +19,6 @@ bool PdConfig::Validate(std::string* error) const {
     return fail("controller.heading_tolerance must be in (0, 3.14] rad");
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0)
     return fail("controller.rate_hz must be a finite rate > 0 Hz");
-  if (std::isnan(rotate_threshold) || rotate_threshold <= 0.0)
-    return fail("controller.rotate_threshold must be > 0 rad (above pi disables turning on the spot)");
   return true;
 }
 
@@ -45,8 +43,7 @@ WheelSpeeds PdController::Track(const Pose2& pose, const Vec2& target, double v_
   last_target_ = target;
   last_error_ = e;
   const double w_com = config_.kp * e + config_.kd * e_dot;  // Eq. (7)
-  const double v = std::fabs(e) > config_.rotate_threshold ? 0.0 : v_forward;
-  return WheelSpeeds{v - w_com, v + w_com};  // Eq. (6), NOTES.md sign
+  return WheelSpeeds{v_forward - w_com, v_forward + w_com};  // Eq. (6), NOTES.md sign
 }
 
 WheelSpeeds PdController::Rotate(const Pose2& pose, const Vec2& target, double dt) {

@@ -21,12 +21,6 @@ struct PdConfig {
   /// Heading error in radians below which the goal orientation counts as reached. Not in the
   /// paper; 0.05 rad (about 3 degrees).
   double heading_tolerance = 0.05;
-  /// Heading error in radians above which the robot turns on the spot (V = 0) instead of
-  /// driving on at V_com. Not in the paper, whose V_com is constant: with a constant forward
-  /// speed a target behind the robot makes it drive a wide loop, and an 0.8 m robot with its
-  /// axle at the rear sweeps its front through walls (a U of 2.2 m, say). pi/2: turn on the
-  /// spot whenever the target is behind the axle's normal. Set above pi to disable.
-  double rotate_threshold = 1.5707963267948966;
   /// Controller update rate, Hz. Not in the paper (the ESP32's loop rate is not given);
   /// 50 Hz is a usual embedded motor-control rate and divides the 200 Hz physics step.
   double rate_hz = 50.0;

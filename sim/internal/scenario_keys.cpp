@@ -127,10 +127,6 @@ const std::vector<Field> kFields = {
     {"controller.heading_tolerance", DB_REF(controller.heading_tolerance), DB_POS(3.14), "rad",
      "Heading error below which the goal orientation counts as reached. Not in the paper; "
      "0.05 rad (about 3 degrees)."},
-    {"controller.rotate_threshold", DB_REF(controller.rotate_threshold), DB_POS(kInf), "rad",
-     "Heading error above which the robot turns on the spot instead of driving on at V_com. "
-     "Not in the paper (constant V_com); pi/2, so a target behind the axle does not make an "
-     "0.8 m rear-axle robot sweep its front through walls. Above pi disables it."},
     {"controller.rate_hz", DB_REF(controller.rate_hz), DB_POS(kInf), "Hz",
      "Controller and planner rate; at most the physics rate. Not in the paper; 50 Hz, a usual "
      "motor-control rate that divides 200 Hz."},
