@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The main job: install, build, and run the bundled demo (dep and vph side by side on the
-# paper's Sec. 4.2 corridor), printing where the output went.
+# The main job: install, build, run the paper suite (DEP and VPH on the reconstructed
+# Sec. 4.1 course and Sec. 4.2 corridor, 10 trials each) and print where report.html is.
+# Each call writes a new folder, so no earlier result is overwritten.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-out="${OUT_DIR:-out/demo}"
-./build/bin/depbench run scenarios/open_field.yaml --planner direct --out "$out" --force
-echo "main: output in $out"
+out="${OUT_DIR:-out/paper-$(date -u +%Y%m%dT%H%M%SZ)}"
+./build/bin/depbench suite scenarios/suites/paper.yaml -j "$(nproc)" --out "$out"
+echo "main: report at $out/report.html (summary: $out/summary.md)"
