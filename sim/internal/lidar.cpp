@@ -69,7 +69,13 @@ double Lidar::Cast(const b2Vec2& from, double dir_x, double dir_y) {
   const b2Vec2 to(from.x + static_cast<float>(config_.range_max * dir_x),
                   from.y + static_cast<float>(config_.range_max * dir_y));
   ClosestHit hit(robot_);
-  world_->RayCast(&hit, from, to);
+  // Box2D asserts (aborts) on a ray of zero float length: a range_max below float
+  // resolution at `from`, or a body thrown to non-finite coordinates (the runner then ends
+  // the run as "error"). Such a beam sees nothing.
+  const b2Vec2 seg = to - from;
+  if (std::isfinite(seg.x) && std::isfinite(seg.y) && seg.LengthSquared() > 0.0f) {
+    world_->RayCast(&hit, from, to);
+  }
   // Draw the dropout for every beam so that the dropout stream does not depend on what
   // the beams hit.
   const bool dropped = config_.dropout > 0.0 && dropout_rng_.Uniform() < config_.dropout;
