@@ -41,6 +41,13 @@ find_package(Threads REQUIRED)
 set(DEPBENCH_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH "TrueType font for plots")
 set(DEPBENCH_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
+# --- libFuzzer targets (hardening, issue 8): off by default, see cmake/Fuzz.cmake ---
+option(DEPBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only)" OFF)
+if(DEPBENCH_FUZZ)
+  include(cmake/Fuzz.cmake)
+endif()
+# --- end libFuzzer ---
+
 add_subdirectory(planners)
 add_subdirectory(sim)
 add_subdirectory(report)

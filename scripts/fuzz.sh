@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan) in ${BUILD_DIR:-build-fuzz} and runs
+# each for SECONDS (default 60) on one core. The corpus lives in tests/fuzz/corpus/<target>/:
+# the committed seeds are read, and new interesting inputs go to build-fuzz/corpus/<target>/
+# so a run never dirties the tree (copy the good ones back by hand, or MERGE=1 to minimise
+# them into the committed folder). A crash leaves crash-* in build-fuzz/findings/<target>/
+# and makes the script exit 1.
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   targets: scenario_loader suite_loader plan
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(scenario_loader suite_loader plan)
+build_dir="${BUILD_DIR:-build-fuzz}"
+cxx="${CXX_FUZZ:-clang++-14}"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
+  -DDEPBENCH_FUZZ=ON -DDEPBENCH_BUILD_TESTS=OFF -DDEPBENCH_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build_dir" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+status=0
+for t in "${targets[@]}"; do
+  seeds="tests/fuzz/corpus/$t"
+  work="$build_dir/corpus/$t"
+  findings="$build_dir/findings/$t"
+  mkdir -p "$seeds" "$work" "$findings"
+  dict=()
+  [ -f "tests/fuzz/$t.dict" ] && dict=(-dict="tests/fuzz/$t.dict")
+  echo "== fuzz_$t for ${seconds}s"
+  # -max_len 64 KiB: long enough for any real scenario, short enough to stay fast (the
+  # loaders' own size limits are tested in tests/scenario). -timeout 2: the issue allows
+  # 1 s per bad file; 2 s under ASan. -rss_limit_mb 2048 of this 2-core box's memory.
+  if ! "$build_dir/bin/fuzz_$t" "${dict[@]}" -max_total_time="$seconds" -max_len=65536 \
+      -timeout=2 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" \
+      "$work" "$seeds" 2>&1 | tee "$build_dir/fuzz_$t.log" | grep -E "^(#[0-9]+ +DONE|stat::|==|SUMMARY|INFO: Seed)" ; then
+    :
+  fi
+  if ls "$findings"/crash-* "$findings"/timeout-* "$findings"/leak-* "$findings"/oom-* >/dev/null 2>&1; then
+    echo "fuzz_$t: FINDINGS in $findings"; status=1
+  fi
+  if [ "${MERGE:-0}" = "1" ]; then
+    tmp=$(mktemp -d)
+    "$build_dir/bin/fuzz_$t" -merge=1 -max_len=65536 "$tmp" "$seeds" "$work" >/dev/null 2>&1
+    rm -f "$seeds"/*; cp "$tmp"/* "$seeds"/; rm -rf "$tmp"
+  fi
+done
+exit "$status"

@@ -1,0 +1,4 @@
+name: t
+scenarios:
+  - file: missing.yaml
+planners: [dep]

@@ -1,0 +1,4 @@
+name: t
+scenarios:
+  - family: clutter
+planners: [nope]

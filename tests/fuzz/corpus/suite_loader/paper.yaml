@@ -1,0 +1,23 @@
+# The paper's experiments (Sec. 4.1 and 4.2): DEP and VPH (with valley clipping, as in the
+# paper) on the reconstructed course and corridor. The paper reports one run each; here each
+# scenario runs 10 trials with a small start jitter and their own sensor and odometry noise,
+# so the success rates come with an interval. Run:
+#   depbench suite scenarios/suites/paper.yaml -j 2
+# Scenario files: scenarios/paper_4_1_course.yaml, scenarios/paper_4_2_corridor.yaml (their
+# time limits are theirs: VPH needs over 800 s in Sec. 4.2).
+name: paper
+seed: 2024
+trials: 10
+# 600 s of wall clock per run: a 900 s simulated run at the usual 20x real time takes 45 s.
+wall_budget_s: 600
+scenarios:
+  - file: ../paper_4_1_course.yaml
+  - file: ../paper_4_2_corridor.yaml
+planners:
+  - dep
+  - vph
+vary:
+  # 5 cm and 0.05 rad: a robot placed by hand on a start mark.
+  start: {x: 0.05, y: 0.05, theta: 0.05}
+  sensor_noise: true
+  odometry_noise: true
