@@ -8,6 +8,8 @@
 #include "apps/commands.h"
 #include "apps/run_support.h"
 #include "planners/params.h"
+#include "report/atomic_file.h"
+#include "report/html.h"
 #include "report/plot/plot.h"
 #include "sim/runner.h"
 
@@ -51,6 +53,35 @@ void PrintTable(const std::vector<sim::RunRecord>& records,
   }
 }
 
+// OUT/report.html (report/html.h). The pictures WriteRun already drew are read back from
+// their files rather than drawn a second time; `pictures` may hold the comparison.
+bool WriteReportPage(const std::string& out, const sim::Scenario& scenario,
+                     const std::vector<std::string>& names,
+                     const std::vector<const sim::RunRecord*>& runs,
+                     const std::vector<report::RunMetrics>& metrics,
+                     const std::vector<report::CpuMetrics>& cpu, bool png,
+                     report::RunReportPictures* pictures, std::string* error) {
+  report::HtmlOptions options;
+  options.pictures = png;
+  if (png) {
+    for (const std::string& name : names) {
+      const std::filesystem::path dir =
+          names.size() == 1 ? std::filesystem::path(out) : std::filesystem::path(out) / name;
+      std::string trajectory, timeseries;
+      if (!report::ReadFile((dir / "trajectory.png").string(), &trajectory, error) ||
+          !report::ReadFile((dir / "timeseries.png").string(), &timeseries, error)) {
+        return false;
+      }
+      // One run: its trajectory is the overview; several: each is shown folded.
+      auto& target = names.size() == 1 ? pictures->overview_png : pictures->trajectory_png.emplace_back();
+      target.assign(trajectory.begin(), trajectory.end());
+      pictures->timeseries_png.emplace_back(timeseries.begin(), timeseries.end());
+    }
+  }
+  return report::WriteRunReportHtml((std::filesystem::path(out) / "report.html").string(), scenario,
+                                    runs, metrics, cpu, *pictures, options, error);
+}
+
 int Run(const RunArgs& args) {
   sim::Scenario scenario;
   std::string error;
@@ -91,9 +122,10 @@ int Run(const RunArgs& args) {
               << " after " << metrics[i].time_s << " s (" << records.back().message << ") -> "
               << (std::filesystem::path(dir) / "run.json").string() << "\n";
   }
+  std::vector<const sim::RunRecord*> runs;
+  for (const sim::RunRecord& r : records) runs.push_back(&r);
+  report::RunReportPictures pictures;  // for OUT/report.html
   if (names.size() > 1 && output.png) {
-    std::vector<const sim::RunRecord*> runs;
-    for (const sim::RunRecord& r : records) runs.push_back(&r);
     const std::string png = (std::filesystem::path(out) / "comparison.png").string();
     std::vector<unsigned char> bytes;
     if (!report::RenderComparisonPng(scenario, runs, report::PlotOptions{}, &bytes, &error) ||
@@ -102,7 +134,13 @@ int Run(const RunArgs& args) {
       return 3;
     }
     std::cout << "comparison picture: " << png << "\n";
+    pictures.overview_png = std::move(bytes);
   }
+  if (!WriteReportPage(out, scenario, names, runs, metrics, cpu, output.png, &pictures, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;
+  }
+  std::cout << "report: " << (std::filesystem::path(out) / "report.html").string() << "\n";
   PrintTable(records, metrics, cpu);
   std::cout << "output: " << out << "\n";
   return kExitOk;
@@ -117,7 +155,8 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
       "Simulate one scenario until the goal (position, then heading), a collision, the time "
       "limit or 'stuck'. Writes OUT/run.json (outcome, metrics, cpu, trajectory_hash, config), "
       "OUT/trajectory.csv, OUT/cycles.json, OUT/scenario.yaml and PNGs; with several planners "
-      "OUT/<planner>/... and OUT/comparison.png. Exit 0 when the runs completed, whatever their "
+      "OUT/<planner>/... and OUT/comparison.png; always OUT/report.html (pictures, metrics, "
+      "CPU table on one page). Exit 0 when the runs completed, whatever their "
       "outcome; 2 on bad input.");
   cmd->add_option("scenario", args->scenario, "Scenario YAML file (see scenarios/README.md)")
       ->required();

@@ -10,6 +10,7 @@
 #include "apps/commands.h"
 #include "apps/run_support.h"
 #include "report/atomic_file.h"
+#include "report/html.h"
 #include "report/plot/plot.h"
 #include "report/run_json.h"
 #include "report/suite_io.h"
@@ -158,7 +159,7 @@ int RunSuiteCommand(const SuiteArgs& args) {
   std::vector<report::ReportPicture> pictures;
   if (!args.no_png) pictures = DrawPictures(out, summary);
   const std::string html = (fs::path(out) / "report.html").string();
-  if (!report::WriteFileAtomic(html, report::SuiteReportHtml(summary, pictures), &error)) {
+  if (!report::WriteSuiteReportHtml(html, summary, pictures, report::HtmlOptions{}, &error)) {
     std::cerr << "depbench: " << error << "\n";
     return 3;
   }

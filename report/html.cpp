@@ -71,11 +71,13 @@ constexpr std::string_view kStyle =
     "th,td{border:1px solid #d0d7de;padding:.25em .6em;vertical-align:top}\n"
     "th{background:#f6f8fa;text-align:left}td.num{text-align:right;"
     "font-variant-numeric:tabular-nums;white-space:nowrap}\n"
-    "tr.group th{background:#eaeef2}td.desc{color:#57606a}code{font-size:.95em}\n"
+    "tr.group th{background:#eaeef2}td.desc{color:#57606a}th code{font-weight:normal}\n"
+    "code{font-family:'DejaVu Sans Mono',Menlo,Consolas,monospace;font-size:.92em}\n"
     ".success{color:#1a7f37;font-weight:bold}.collision,.error{color:#b42318;font-weight:bold}"
     ".timeout,.stuck{color:#9a6700;font-weight:bold}\n"
     "figure{margin:1em 0}figure img{max-width:100%;height:auto;border:1px solid #d0d7de}\n"
     "figcaption{color:#57606a;font-size:.9em}details{margin:.6em 0}summary{cursor:pointer}\n"
+    "figure.series img{max-width:min(100%,1100px)}\n"
     ".ci{position:relative;width:10em;height:.7em;background:#eaeef2;margin-top:.25em}\n"
     ".ci .band{position:absolute;top:0;height:100%;background:#9ecbff}\n"
     ".ci .pt{position:absolute;top:-.15em;width:2px;height:1em;background:#0a3069}\n"
@@ -96,8 +98,10 @@ std::string DataUri(const std::vector<unsigned char>& png) {
   return "data:image/png;base64," + Base64Encode(png);
 }
 
-std::string Figure(const std::string& src, const std::string& alt, const std::string& caption) {
-  std::string out = "<figure><img src=\"";
+std::string Figure(const std::string& src, const std::string& alt, const std::string& caption,
+                   std::string_view css_class = {}) {
+  std::string out = css_class.empty() ? "<figure>" : "<figure class=\"" + std::string(css_class) + "\">";
+  out += "<img src=\"";
   Cat(out, {src, "\" alt=\"", EscapeHtml(alt), "\">"});
   if (!caption.empty()) Cat(out, {"<figcaption>", EscapeHtml(caption), "</figcaption>"});
   return out + "</figure>\n";
@@ -317,6 +321,7 @@ std::string RateCell(const json& g) {
 
 std::string MedIqr(const json& g, const char* key, const char* format) {
   const json& q = Field(g, key);
+  if (!Field(q, "median").is_number()) return "\u2013";  // no successful run
   return JsonNumber(Field(q, "median"), format) + " (" + JsonNumber(Field(q, "iqr"), format) + ")";
 }
 
@@ -496,7 +501,8 @@ std::string RunReportHtml(const sim::Scenario& scenario, const std::vector<const
       Cat(out, {"<h3>", EscapeHtml(runs[i]->planner), "</h3>\n"});
       out += Figure(DataUri(pictures.timeseries_png[i]), runs[i]->planner + " time series",
                     "Linear and angular speed, clearance (with d_safe) and planning time per cycle "
-                    "against simulated time.");
+                    "against simulated time.",
+                    "series");
     }
     any = false;
     for (std::size_t i = 0; i < runs.size() && i < pictures.trajectory_png.size(); ++i) {
@@ -563,8 +569,10 @@ std::string SuiteReportPage(const json& summary, const std::vector<SuitePicture>
   out += "<h2>Success rate</h2>\n<table>\n<tr><th>scenario</th>";
   for (const std::string& l : labels) Cat(out, {"<th>", EscapeHtml(l), "</th>"});
   out += "</tr>\n";
-  for (const std::string& s : scenarios) {
-    Cat(out, {"<tr><th>", EscapeHtml(s), "</th>"});
+  // Anchors by position: scenario names are free text, ids must be unique and plain.
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string& s = scenarios[i];
+    Cat(out, {"<tr><th><a href=\"#scenario-", std::to_string(i), "\">", EscapeHtml(s), "</a></th>"});
     for (const std::string& l : labels) {
       const auto it = cell.find({s, l});
       out += it == cell.end() ? "<td>\u2013</td>" : RateCell(*it->second);
@@ -584,9 +592,12 @@ std::string SuiteReportPage(const json& summary, const std::vector<SuitePicture>
   }
   out += "</table>\n";
 
-  out += "<h2>Per scenario</h2>\n";
-  for (const std::string& s : scenarios) {
-    Cat(out, {"<h3>", EscapeHtml(s), "</h3>\n<table>\n", kResultHeader});
+  out += "<h2>Per scenario</h2>\n<p class=\"note\">Time, path length, efficiency and clearance: "
+         "median (IQR) over successful runs, \u2013 when none succeeded.</p>\n";
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const std::string& s = scenarios[i];
+    Cat(out, {"<h3 id=\"scenario-", std::to_string(i), "\">", EscapeHtml(s), "</h3>\n<table>\n",
+              kResultHeader});
     for (const json& g : group_list) {
       if (JsonString(g, "scenario") == s) out += ResultRow(g);
     }

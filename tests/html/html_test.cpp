@@ -424,7 +424,11 @@ TEST(SuitePage, RatesIntervalsMediansAndCpu) {
   EXPECT_NE(html.find("<th>dep_w0 (dep)</th>"), std::string::npos);
   // Medians (IQR), a missing median as a dash, SPL, CPU figures.
   EXPECT_NE(html.find("52.5 (3.2)"), std::string::npos);  // %.1f of 3.25 -> 3.2 (binary 3.25, round-half-even)
-  EXPECT_NE(html.find("\u2013 (3.2)"), std::string::npos);
+  EXPECT_EQ(html.find("\u2013 (3.2)"), std::string::npos);  // no median: a dash alone
+  EXPECT_NE(html.find("<td class=\"num\">\u2013</td>"), std::string::npos);
+  // The matrix links to the scenario's section.
+  EXPECT_NE(html.find("<a href=\"#scenario-0\">u_shape</a>"), std::string::npos);
+  EXPECT_NE(html.find("<h3 id=\"scenario-0\">u_shape</h3>"), std::string::npos);
   EXPECT_NE(html.find("11.75 (0.50)"), std::string::npos);
   EXPECT_NE(html.find("0.875 (0.062)"), std::string::npos);
   EXPECT_NE(html.find("0.188 (0.031)"), std::string::npos);
