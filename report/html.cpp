@@ -486,12 +486,14 @@ std::string RunReportHtml(const sim::Scenario& scenario, const std::vector<const
   out += "<h2>Metrics</h2>\n" + MetricsTable(runs, metrics);
   out += "<p class=\"note\">Deterministic: the same binary, scenario and seed give the same "
          "values. Definitions, units and sources: docs/metrics.md.</p>\n";
-  out += "<h2>Computational performance (cf. the paper's Table 1)</h2>\n" + CpuTable(runs, cpu);
-  Cat(out, {"<p class=\"note\">", kTimingNote,
-            " CPU usage here is the planner's thread CPU time per call over the planning period "
-            "(one LiDAR scan); the paper's Table 1 measured the whole process on a Raspberry Pi 5. "
-            "Peak resident set is the process's high-water mark, so with several planners in one "
-            "command a later column includes the earlier runs.</p>\n"});
+  if (options.timing) {
+    out += "<h2>Computational performance (cf. the paper's Table 1)</h2>\n" + CpuTable(runs, cpu);
+    Cat(out, {"<p class=\"note\">", kTimingNote,
+              " CPU usage here is the planner's thread CPU time per call over the planning period "
+              "(one LiDAR scan); the paper's Table 1 measured the whole process on a Raspberry Pi 5. "
+              "Peak resident set is the process's high-water mark, so with several planners in one "
+              "command a later column includes the earlier runs.</p>\n"});
+  }
   if (options.pictures) {
     bool any = false;
     for (std::size_t i = 0; i < runs.size() && i < pictures.timeseries_png.size(); ++i) {
@@ -620,13 +622,15 @@ std::string SuiteReportPage(const json& summary, const std::vector<SuitePicture>
     for (const json& g : overall_list) out += ResultRow(g);
     out += "</table>\n";
   }
-  out += "<h2>Computational performance (cf. the paper's Table 1)</h2>\n";
-  if (!overall_list.empty()) out += SuiteCpuTable(overall_list, Labels(overall_list));
-  out += "<h3>Per planner and scenario</h3>\n" + SuiteCpuGroupTable(group_list);
-  Cat(out, {"<p class=\"note\">", kTimingNote,
-            " The suite runs several runs at once, so per-call times include contention between "
-            "threads; compare planners measured in the same suite only.</p>\n", kPageEnd});
-  return out;
+  if (options.timing) {
+    out += "<h2>Computational performance (cf. the paper's Table 1)</h2>\n";
+    if (!overall_list.empty()) out += SuiteCpuTable(overall_list, Labels(overall_list));
+    out += "<h3>Per planner and scenario</h3>\n" + SuiteCpuGroupTable(group_list);
+    Cat(out, {"<p class=\"note\">", kTimingNote,
+              " The suite runs several runs at once, so per-call times include contention between "
+              "threads; compare planners measured in the same suite only.</p>\n"});
+  }
+  return out + std::string(kPageEnd);
 }
 
 bool WriteSuiteReportHtml(const std::string& path, const json& summary, const std::vector<SuitePicture>& pictures,

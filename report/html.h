@@ -27,6 +27,9 @@ struct HtmlOptions {
   /// path (false, smaller page that needs its folder). The run page always embeds: its
   /// pictures are few, and a page that travels alone is the point of it.
   bool embed_pictures = true;
+  /// Show the CPU tables. Off: the page holds no timing at all, so it is a pure function of
+  /// the binary, scenario and seed and can be compared byte for byte between machines.
+  bool timing = true;
   /// Options for pictures the run page renders itself (WriteRunReportHtml).
   PlotOptions plot;
   /// Replaces the page's heading and <title>; "" = made from the scenario or suite name.

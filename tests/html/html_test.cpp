@@ -333,6 +333,18 @@ TEST_F(RunPage, EmbedsDecodablePngsAndIsDeterministic) {
   }
 }
 
+TEST_F(RunPage, WithoutTimingThePageIgnoresCpuFigures) {
+  options.pictures = false;
+  options.timing = false;
+  const std::string one = RunReportHtml(scenario, runs, metrics, cpu, RunReportPictures{}, options);
+  cpu = {Cpu(3.0), Cpu(5.0)};
+  EXPECT_EQ(one, RunReportHtml(scenario, runs, metrics, cpu, RunReportPictures{}, options));
+  EXPECT_EQ(one.find("Table 1"), std::string::npos);
+  EXPECT_NE(one.find("<code>path_length_m</code>"), std::string::npos);
+  options.timing = true;
+  EXPECT_NE(one, RunReportHtml(scenario, runs, metrics, cpu, RunReportPictures{}, options));
+}
+
 TEST_F(RunPage, OneRunShowsItsTrajectoryOnce) {
   runs = {&a};
   metrics = {MetricsA()};
@@ -442,6 +454,13 @@ TEST(SuitePage, RatesIntervalsMediansAndCpu) {
   bool ok = false;
   EXPECT_EQ(Base64Decode(FirstDataUriPayload(html), &ok), fake_png);
   EXPECT_EQ(html, SuiteReportPage(Summary(), {{"u_shape", fake_png, ""}}, HtmlOptions{}));
+  HtmlOptions no_timing;
+  no_timing.timing = false;
+  const std::string plain = SuiteReportPage(Summary(), {}, no_timing);
+  EXPECT_EQ(plain.find("404.5"), std::string::npos);  // planner_us_max
+  EXPECT_EQ(plain.find("data:image"), std::string::npos);
+  EXPECT_NE(plain.find("17/20"), std::string::npos);
+  EXPECT_EQ(CheckBalanced(plain), "");
 }
 
 TEST(SuitePage, LinksOrEmbedsPicturesGivenByFile) {
