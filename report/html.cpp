@@ -490,7 +490,7 @@ std::string RunReportHtml(const sim::Scenario& scenario, const std::vector<const
     out += "<h2>Computational performance (cf. the paper's Table 1)</h2>\n" + CpuTable(runs, cpu);
     Cat(out, {"<p class=\"note\">", kTimingNote,
               " CPU usage here is the planner's thread CPU time per call over the planning period "
-              "(one LiDAR scan); the paper's Table 1 measured the whole process on a Raspberry Pi 5. "
+              "(one LiDAR scan); the paper's Table 1 is the robot program's usage on a Raspberry Pi 5. "
               "Peak resident set is the process's high-water mark, so with several planners in one "
               "command a later column includes the earlier runs.</p>\n"});
   }
