@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "planners/dep/dep_steps.h"
@@ -40,6 +41,10 @@ bool DepConfig::Validate(std::string* error) const {
     return Fail(error, "goal_reached_radius", "a finite distance >= 0 m", goal_reached_radius);
   if (!std::isfinite(align_angle) || align_angle <= 0.0 || align_angle > rotate_in_place_angle)
     return Fail(error, "align_angle", "an angle in (0, rotate_in_place_angle] rad", align_angle);
+  if (!std::isfinite(reach_margin))
+    return Fail(error, "reach_margin", "a finite distance, m (negative: no test)", reach_margin);
+  if (!std::isfinite(reach_max_scale) || reach_max_scale < 1.0 || reach_max_scale > 10.0)
+    return Fail(error, "reach_max_scale", "a factor in [1, 10]", reach_max_scale);
   return true;
 }
 
@@ -56,6 +61,11 @@ std::vector<ParamBinding> DepParamBindings(DepConfig* c) {
        "within this distance of the goal, target the goal regardless, m; 0.15"},
       {"align_angle", &c->align_angle,
        "turning on the spot ends once the target is this close to the heading, rad; 0.2"},
+      {"reach_margin", &c->reach_margin,
+       "evasion point reachable: axle-to-point line clears returns by half width + this, m; "
+       "0.1 (negative: off, the paper)"},
+      {"reach_max_scale", &c->reach_max_scale,
+       "unreachable evasion points move out up to this multiple of d_int; 2 (1: drop only)"},
   };
 }
 
@@ -108,6 +118,7 @@ class DepPlanner final : public Planner {
   void Reserve() {
     // Enough for a 1080-beam scan and 64 obstacles; a larger scan grows them once.
     collision_.reserve(1080);
+    returns_.reserve(1080);
     obstacles_.reserve(64);
     segments_.reserve(64);
     diagnostics_.evasion_left.reserve(64);
@@ -123,6 +134,7 @@ class DepPlanner final : public Planner {
   DepConfig config_;
   dep::BeamTable table_;
   std::vector<int> collision_;
+  std::vector<int> returns_;  // every return, for the reachability test
   std::vector<Obstacle> obstacles_;
   std::vector<Segment> segments_;
   bool has_last_target_ = false;
@@ -207,14 +219,46 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   }
 
   // Step 4, Eqs. (19)-(23): both points of every valid segment are candidates (Eq. (24)).
+  const bool reach = config_.reach_margin >= 0.0;
+  if (reach) dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
   for (const Segment& s : segments_) {
     if (!s.valid) continue;
     const dep::EvasionPair p = dep::EvasionPoints(s, scan.ranges, lidar, d_int);
     diagnostics_.evasion_left.push_back(p.left);
     diagnostics_.evasion_right.push_back(p.right);
-    diagnostics_.candidates.push_back(dep::ScoreCandidate(p.left, in.pose, goal, config_, false));
-    diagnostics_.candidates.push_back(
-        dep::ScoreCandidate(p.right, in.pose, goal, config_, false));
+    if (!reach) {
+      diagnostics_.candidates.push_back(
+          dep::ScoreCandidate(p.left, in.pose, goal, config_, false));
+      diagnostics_.candidates.push_back(
+          dep::ScoreCandidate(p.right, in.pose, goal, config_, false));
+      continue;
+    }
+    // Ours: only points the axle can drive to in a straight line (docs/dep.md).
+    for (const double side : {+1.0, -1.0}) {
+      const int edge = side > 0.0 ? s.left_edge : s.right_edge;
+      Vec2 point;
+      if (dep::ReachableEvasionPoint(returns_, scan.ranges, table_, lidar, in.pose, robot,
+                                     config_.reach_margin, edge, d_int, side,
+                                     config_.reach_max_scale, &point)) {
+        diagnostics_.candidates.push_back(
+            dep::ScoreCandidate(point, in.pose, goal, config_, false));
+      }
+    }
+  }
+
+  // Ours: a turn on the spot is finished toward the target it started for while that target
+  // stays reachable; re-choosing every cycle flips between points ahead and behind as J_angle
+  // changes with the heading, and the robot turns back and forth on the spot for ever.
+  if (reach && rotating_ && has_last_target_ &&
+      (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
+    const Vec2 d = last_target_ - in.pose.position();
+    if (dep::PathClear(returns_, scan.ranges, table_, lidar, in.pose.position(), last_target_,
+                       robot.half_width() + config_.reach_margin) &&
+        dep::TurnClear(returns_, scan.ranges, table_, lidar, in.pose, std::atan2(d.y(), d.x()),
+                       robot, config_.reach_margin)) {
+      const Vec2 keep = last_target_;
+      return Emit(in, keep, keep == goal, "keep-turn", last_turn_threshold_);
+    }
   }
 
   // Step 6, Eq. (28).
@@ -226,8 +270,10 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
 
   // No candidate. Keep the last target while the way to it is still clear and it is not
   // reached; this rides out cycles where a passable gap's edges flicker below C_min.
-  if (has_last_target_ && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius &&
-      dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int)) {
+  const bool last_clear =
+      has_last_target_ &&
+      dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int);
+  if (last_clear && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 keep = last_target_;
     return Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_);
   }

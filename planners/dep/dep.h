@@ -43,6 +43,19 @@ struct DepConfig {
   /// 90 deg would arc the front 0.3 m sideways (into the side wall of a 2 m wide U).
   /// At most rotate_in_place_angle.
   double align_angle = 0.2;
+  /// Reachability of evasion points (ours, docs/dep.md): an evasion point is a candidate only
+  /// when the straight line from the axle centre to it keeps every LiDAR return (not only the
+  /// collision beams) at least body half-width + reach_margin away, metres. Eq. (19) puts P
+  /// d_int beside its edge *perpendicular to the beam*, so the line from the robot to P passes
+  /// the edge at only d * d_int / h (0.42 m at d = 0.5 m) and the body, 0.4 m half-wide, cuts
+  /// the corner. 0.1 m: the PD's arc lags the straight line by a few cm, plus slack for
+  /// odometry drift. Negative switches the test off (the paper's literal evasion points).
+  double reach_margin = 0.1;
+  /// When P fails the test, it is moved outward along its Eq. (19) direction, d_int scaled
+  /// by 1.25, 1.5, ... up to this factor, and the first clear one is the candidate; none clear
+  /// drops it. Ours; 2.0 (d_int up to 1.5 m) is about the gap the robot needs beyond a corner
+  /// of an L corridor a little wider than C_min. 1 only drops (never moves) failing points.
+  double reach_max_scale = 2.0;
 
   /// False with a message naming the field and what is allowed when a value is out of range.
   bool Validate(std::string* error) const;

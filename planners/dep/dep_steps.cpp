@@ -158,6 +158,79 @@ bool CorridorFree(std::span<const int> collision, std::span<const double> ranges
   return true;
 }
 
+bool PathClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
+               const Vec2& point, double half_width) {
+  const Vec2 o = ToLocal(lidar_pose, origin);  // everything in the LiDAR frame
+  const Vec2 g = ToLocal(lidar_pose, point) - o;
+  const double length = g.norm();
+  if (!(length > 1e-9)) return true;
+  const double ux = g.x() / length;
+  const double uy = g.y() / length;
+  for (const int i : returns) {
+    if (i < 0 || i >= table.beam_count) continue;
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double qx = ranges[k] * table.cos[k] - o.x();
+    const double qy = ranges[k] * table.sin[k] - o.y();
+    const double along = qx * ux + qy * uy;
+    if (along < 0.0 || along > length) continue;
+    if (std::abs(ux * qy - uy * qx) < half_width) return false;
+  }
+  return true;
+}
+
+bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
+               double heading, const RobotGeometry& robot, double margin) {
+  const double turn = WrapAngle(heading - robot_pose.theta);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / 0.05)));
+  const double front = robot.front + margin;
+  const double rear = robot.rear + margin;
+  const double half = robot.half_width() + margin;
+  const double reach = std::hypot(std::max(front, rear), half);
+  for (const int i : returns) {
+    if (i < 0 || i >= table.beam_count) continue;
+    const std::size_t k = static_cast<std::size_t>(i);
+    const Vec2 q(lidar_pose.x + ranges[k] * std::cos(lidar_pose.theta) * table.cos[k] -
+                     ranges[k] * std::sin(lidar_pose.theta) * table.sin[k],
+                 lidar_pose.y + ranges[k] * std::sin(lidar_pose.theta) * table.cos[k] +
+                     ranges[k] * std::cos(lidar_pose.theta) * table.sin[k]);
+    const Vec2 rel = q - robot_pose.position();
+    if (rel.norm() > reach) continue;  // out of the swept disc: most returns stop here
+    for (int s = 0; s <= steps; ++s) {
+      const double psi = robot_pose.theta + turn * static_cast<double>(s) / steps;
+      const double c = std::cos(psi);
+      const double sn = std::sin(psi);
+      const double x = c * rel.x() + sn * rel.y();
+      const double y = -sn * rel.x() + c * rel.y();
+      if (x > -rear && x < front && std::abs(y) < half) return false;
+    }
+  }
+  return true;
+}
+
+bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
+                           const BeamTable& table, const Pose2& lidar_pose,
+                           const Pose2& robot_pose, const RobotGeometry& robot, double margin,
+                           int edge, double d_int, double side, double max_scale, Vec2* point) {
+  const int n = static_cast<int>(ranges.size());
+  const double angle = BeamAngle(edge, n);
+  const double range = ranges[static_cast<std::size_t>(edge)];
+  for (int step = 0;; ++step) {
+    const double scale = std::min(1.0 + 0.25 * step, max_scale);
+    const Vec2 p = EvasionPoint(lidar_pose, angle, range, scale * d_int, side);
+    const Vec2 d = p - robot_pose.position();
+    const double heading = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : robot_pose.theta;
+    if (PathClear(returns, ranges, table, lidar_pose, robot_pose.position(), p,
+                  robot.half_width() + margin) &&
+        TurnClear(returns, ranges, table, lidar_pose, robot_pose, heading, robot, margin)) {
+      *point = p;
+      return true;
+    }
+    if (scale >= max_scale) return false;
+  }
+}
+
 Visibility CheckGoalVisible(std::span<const int> collision, std::span<const double> ranges,
                             const BeamTable& table, double min_collision_range,
                             const Pose2& lidar_pose, const Vec2& goal, double half_width) {

@@ -114,6 +114,32 @@ bool CorridorFree(std::span<const int> collision, std::span<const double> ranges
                   const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
                   double half_width);
 
+/// Our reachability test (docs/dep.md, "Reachable evasion points"): true when no point of
+/// `returns` lies strictly inside the rectangle of half-width `half_width` from `origin` to
+/// `point` (both in the odometry frame; origin is the axle centre in the planner). Points
+/// behind `origin` or beyond `point` do not count; origin == point gives an empty rectangle.
+bool PathClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
+               const Vec2& point, double half_width);
+
+/// Ours: true when the body (inflated by `margin` on every side) turning on the spot about
+/// the axle from robot_pose.theta to `heading` (the shorter way) touches no point of
+/// `returns`. Checked at steps of at most 0.05 rad (at the 0.76 m corner radius of the default
+/// body a step moves the corner 0.04 m, below the 0.1 m default margin).
+bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
+               double heading, const RobotGeometry& robot, double margin);
+
+/// Ours: the evasion point of beam `edge` (Eq. (19)-(22), `side` as in EvasionPoint) moved
+/// outward until it is reachable: PathClear from the axle with half-width body half-width +
+/// `margin`, and TurnClear to the line's heading with `margin`. d_int scaled by 1, 1.25, 1.5, ...
+/// up to `max_scale` (always tried once more at max_scale exactly). Writes the first clear
+/// point and returns true; false (and `point` untouched) when none is clear.
+bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
+                           const BeamTable& table, const Pose2& lidar_pose,
+                           const Pose2& robot_pose, const RobotGeometry& robot, double margin,
+                           int edge, double d_int, double side, double max_scale, Vec2* point);
+
 struct Visibility {
   bool closer = false;         // (a) d(LiDAR, P_g) < min d_i over collision beams
   bool corridor_free = false;  // (b) CorridorFree to the goal

@@ -351,7 +351,9 @@ TEST(DepPlanner, TurningOnTheSpotLastsUntilAligned) {
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   Rig rig;
   const ParamMap p = rig.planner->Parameters();
-  EXPECT_EQ(p.size(), 8u);
+  EXPECT_EQ(p.size(), 10u);
+  EXPECT_EQ(p.at("reach_margin"), 0.1);
+  EXPECT_EQ(p.at("reach_max_scale"), 2.0);
   EXPECT_EQ(p.at("d_max"), 2.0);
   EXPECT_EQ(p.at("eps"), 0.35);
   EXPECT_EQ(p.at("w_dist"), 1.0);
@@ -423,7 +425,8 @@ struct Trace {
 };
 
 // Ring 1.95 (no candidate: its mode depends on what came before), wall (evasion), ring 1.95
-// again (keep-last), then a ring with a hole behind from another pose (turn-widest).
+// again (keep-turn: the wall cycle's target needed a turn on the spot, and it stays
+// reachable inside the ring, so the turn is finished toward it), then a ring with a hole behind from another pose (turn-widest).
 Trace RunSequence(Rig* rig) {
   Trace t;
   auto cycle = [&](const Pose2& pose) {
@@ -454,7 +457,7 @@ TEST(DepState, ResetGivesIdenticalReruns) {
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Trace first = RunSequence(&rig);
   EXPECT_EQ(first.modes,
-            (std::vector<std::string>{"enclosed", "evasion", "keep-last", "turn-widest"}));
+            (std::vector<std::string>{"enclosed", "evasion", "keep-turn", "turn-widest"}));
   rig.planner->Reset();
   const Trace second = RunSequence(&rig);
   ASSERT_EQ(first.numbers.size(), second.numbers.size());
@@ -465,9 +468,10 @@ TEST(DepState, ResetGivesIdenticalReruns) {
   // Without Reset the first ring cycle still remembers the hole cycle's target: LiDAR
   // (0.2 + 0.35 cos0.3, 0.1 + 0.35 sin0.3) = (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))
   // = (-1.376, -0.388), 1.769 m from the LiDAR at (0.35, 0); ring points with along <= 1.769
-  // have cos(phi) <= 0.907, lateral >= 1.95 * 0.421 = 0.82 > 0.75: free, so it is kept.
+  // have cos(phi) <= 0.907, lateral >= 1.95 * 0.421 = 0.82 > 0.75: free, so it is kept;
+  // the hole cycle was turning on the spot, so it is kept as the turn's target (keep-turn).
   const Trace third = RunSequence(&rig);
-  EXPECT_EQ(third.modes[0], "keep-last");
+  EXPECT_EQ(third.modes[0], "keep-turn");
 }
 
 TEST(DepState, DiagnosticsDoNotReallocateOnceWarm) {

@@ -398,5 +398,43 @@ TEST(DepOpening, EnclosedTurnsToTheLongestReturn) {
   EXPECT_NEAR(o.angle, Deg(100), kTol);
 }
 
+// ---- Reachability (ours, docs/dep.md) --------------------------------------------------
+
+// Robot at the origin, heading 0, LiDAR at (0.35, 0). One return at beam 90 deg, 0.5 m:
+// (0, 0.5) in the LiDAR frame = (0.35, 0.5) in the odometry frame.
+TEST(DepReach, PathClearMeasuresFromTheAxle) {
+  Scan s = EmptyScan(360);
+  s.ranges[static_cast<std::size_t>(Beam(90))] = 0.5;
+  dep::BeamTable table;
+  table.Build(360);
+  const std::vector<int> returns{90};
+  const Pose2 lidar{0.35, 0.0, 0.0};
+  // Axle (0, 0) -> (2, 0): along = 0.35 in [0, 2], lateral 0.5.
+  EXPECT_TRUE(dep::PathClear(returns, s.ranges, table, lidar, Vec2(0, 0), Vec2(2, 0), 0.5));
+  EXPECT_FALSE(dep::PathClear(returns, s.ranges, table, lidar, Vec2(0, 0), Vec2(2, 0), 0.51));
+  // To (0.2, 0): along 0.35 > 0.2, beyond the point, so it does not count.
+  EXPECT_TRUE(dep::PathClear(returns, s.ranges, table, lidar, Vec2(0, 0), Vec2(0.2, 0), 5.0));
+}
+
+// Return at beam -90 deg, 0.55 m: (0.35, -0.55) from the axle, right of the front part of
+// the default body (front 0.65, half-width 0.4), |y| = 0.55 > 0.4 at heading 0.
+TEST(DepReach, TurnClearSweepsTheBodyAboutTheAxle) {
+  Scan s = EmptyScan(360);
+  s.ranges[static_cast<std::size_t>(Beam(-90))] = 0.55;
+  dep::BeamTable table;
+  table.Build(360);
+  const std::vector<int> returns{Beam(-90)};
+  const RobotGeometry robot;
+  const Pose2 pose{0.0, 0.0, 0.0};
+  const Pose2 lidar{0.35, 0.0, 0.0};
+  // Heading -0.5: body frame x = 0.878 * 0.35 + (-0.479)(-0.55) = 0.570 < 0.65,
+  // y = 0.479 * 0.35 + 0.878 * (-0.55) = -0.315, |y| < 0.4: the front sweeps into it.
+  EXPECT_FALSE(dep::TurnClear(returns, s.ranges, table, lidar, pose, -0.5, robot, 0.0));
+  // Heading +0.5: x = 0.307 - 0.263 = 0.044, y = -0.168 - 0.483 = -0.651: turning away.
+  EXPECT_TRUE(dep::TurnClear(returns, s.ranges, table, lidar, pose, 0.5, robot, 0.0));
+  // At heading 0 with margin 0.2: |y| 0.55 < 0.4 + 0.2 and x 0.35 < 0.85: touched at once.
+  EXPECT_FALSE(dep::TurnClear(returns, s.ranges, table, lidar, pose, 0.0, robot, 0.2));
+}
+
 }  // namespace
 }  // namespace depbench::planners
