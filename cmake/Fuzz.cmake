@@ -12,7 +12,16 @@ foreach(src IN LISTS _fuzz_sources)
   get_filename_component(_name ${src} NAME_WE)
   string(REGEX REPLACE "_fuzz$" "" _name ${_name})
   add_executable(fuzz_${_name} ${src})
-  target_link_libraries(fuzz_${_name} PRIVATE depbench_report depbench_sim depbench_planners)
+  # Each target links only what it needs, so one library clang cannot build does not
+  # block the others (clang-14 lacks C++20 lambda capture of structured bindings, which
+  # report/ uses).
+  if(_name STREQUAL "plan")
+    target_link_libraries(fuzz_${_name} PRIVATE depbench_planners)
+  elseif(_name STREQUAL "scenario_loader")
+    target_link_libraries(fuzz_${_name} PRIVATE depbench_sim depbench_planners)
+  else()
+    target_link_libraries(fuzz_${_name} PRIVATE depbench_report depbench_sim depbench_planners)
+  endif()
   target_link_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(fuzz_${_name} PRIVATE DEPBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

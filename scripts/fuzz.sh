@@ -31,10 +31,13 @@ for t in "${targets[@]}"; do
   # -max_len 64 KiB: long enough for any real scenario, short enough to stay fast (the
   # loaders' own size limits are tested in tests/scenario). -timeout 2: the issue allows
   # 1 s per bad file; 2 s under ASan. -rss_limit_mb 2048 of this 2-core box's memory.
-  if ! "$build_dir/bin/fuzz_$t" "${dict[@]}" -max_total_time="$seconds" -max_len=65536 \
-      -timeout=2 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" \
-      "$work" "$seeds" 2>&1 | tee "$build_dir/fuzz_$t.log" | grep -E "^(#[0-9]+ +DONE|stat::|==|SUMMARY|INFO: Seed)" ; then
-    :
+  rc=0
+  "$build_dir/bin/fuzz_$t" "${dict[@]}" -max_total_time="$seconds" -max_len=65536 \
+    -timeout=2 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/" \
+    "$work" "$seeds" >"$build_dir/fuzz_$t.log" 2>&1 || rc=$?
+  grep -E "^(#[0-9]+ +DONE|stat::|==[0-9]+==|SUMMARY|INFO: Seed)" "$build_dir/fuzz_$t.log" || true
+  if [ "$rc" -ne 0 ]; then
+    echo "fuzz_$t: exit $rc, see $build_dir/fuzz_$t.log"; tail -n 5 "$build_dir/fuzz_$t.log"; status=1
   fi
   if ls "$findings"/crash-* "$findings"/timeout-* "$findings"/leak-* "$findings"/oom-* >/dev/null 2>&1; then
     echo "fuzz_$t: FINDINGS in $findings"; status=1

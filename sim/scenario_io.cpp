@@ -30,7 +30,19 @@ struct LoadError {
 };
 
 [[noreturn]] void Throw(const YAML::Mark& mark, std::string message) {
-  throw LoadError{mark, std::move(message)};
+  // Keys and values echoed from the file may span lines (a multi-line quoted key): escape
+  // control characters so the message stays one line (found by fuzz_scenario_loader).
+  std::string one_line;
+  for (const char c : message) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      one_line += c == '\n' ? std::string("\\n") : c == '\t' ? std::string("\\t")
+                : std::string("\\x") + kHex[(c >> 4) & 0xf] + kHex[c & 0xf];
+    } else {
+      one_line += c;
+    }
+  }
+  throw LoadError{mark, std::move(one_line)};
 }
 
 std::string Join(const std::string& prefix, const std::string& key) {
