@@ -23,6 +23,7 @@ void AddRenderCommand(CLI::App& app, int* exit_code);
 void AddSuiteCommand(CLI::App& app, int* exit_code);
 void AddCheckCommand(CLI::App& app, int* exit_code);
 void AddGenerateCommand(CLI::App& app, int* exit_code);
+void AddBenchCommand(CLI::App& app, int* exit_code);
 
 /// Prints "depbench: <message>" to stderr and returns kExitBadInput.
 int BadInput(const std::string& message);

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "depbench 0.1.0");
   int exit_code = kExitOk;
   for (CommandSetup setup : {&AddRunCommand, &AddListPlannersCommand, &AddSuiteCommand,
-                             &AddCheckCommand, &AddGenerateCommand, &AddValidateCommand, &AddRenderCommand}) {
+                             &AddCheckCommand, &AddGenerateCommand, &AddValidateCommand, &AddRenderCommand, &AddBenchCommand}) {
     setup(app, &exit_code);
   }
   try {

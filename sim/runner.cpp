@@ -148,6 +148,14 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   planners::WheelSpeeds command;
   double clearance = sim.Clearance(options.clearance_search);
   double min_clearance = clearance;
+  // Clearance changes by at most how far any body point moved since it was last measured
+  // (|dp| + |dtheta| * reach), so a step whose lower bound stays above both min_clearance and
+  // danger_distance cannot change either, and is not measured unless it is logged. The
+  // results are the same as measuring every step; 1e-4 m covers Box2D's float pose and GJK.
+  double body_reach = 0.0;
+  for (const Vec2& p : BodyPolygon(scenario.robot)) body_reach = std::max(body_reach, p.norm());
+  Pose2 clearance_pose = sim.true_pose();
+  bool clearance_fresh = true;
   std::int64_t danger_steps = 0;
   // Stuck detection: the position at the start of the current window.
   Vec2 anchor = sim.true_pose().position();
@@ -256,12 +264,22 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
 
     if (!sim.StateFinite()) {
       finish(Outcome::kError, "simulation state became non-finite");
+      clearance_fresh = true;  // no query at a non-finite pose: keep the last measured value
       break;
     }
-    clearance = sim.Clearance(options.clearance_search);
-    min_clearance = std::min(min_clearance, clearance);
-    if (clearance <= options.danger_distance) ++danger_steps;
-    if ((step + 1) % log_steps == 0) log_sample();
+    const Pose2 pose_now = sim.true_pose();
+    const bool logged = (step + 1) % log_steps == 0;
+    const double moved = (pose_now.position() - clearance_pose.position()).norm() +
+                         std::fabs(planners::WrapAngle(pose_now.theta - clearance_pose.theta)) * body_reach +
+                         1e-4;
+    clearance_fresh = logged || clearance - moved <= std::max(min_clearance, options.danger_distance);
+    if (clearance_fresh) {
+      clearance = sim.Clearance(options.clearance_search);
+      clearance_pose = pose_now;
+      min_clearance = std::min(min_clearance, clearance);
+      if (clearance <= options.danger_distance) ++danger_steps;
+    }
+    if (logged) log_sample();
 
     if (sim.contacts().count > 0 && scenario.limits.stop_on_collision) {
       finish(Outcome::kCollision, "robot touched an obstacle");
@@ -269,7 +287,7 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
     }
     // Stuck: the position stayed within stuck_distance of the window's anchor for
     // stuck_time. Turning on the spot is no progress; the orientation phase is exempt.
-    const Vec2 here = sim.true_pose().position();
+    const Vec2 here = pose_now.position();
     if (orienting || (here - anchor).norm() > scenario.limits.stuck_distance) {
       anchor = here;
       anchor_step = step;
@@ -290,7 +308,10 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
       }
     }
   }
-  if (rec.trajectory.empty() || rec.trajectory.back().t != sim.time()) log_sample();
+  if (rec.trajectory.empty() || rec.trajectory.back().t != sim.time()) {
+    if (!clearance_fresh) clearance = sim.Clearance(options.clearance_search);
+    log_sample();
+  }
 
   rec.sim_time_s = sim.time();
   rec.steps = sim.steps();

@@ -14,6 +14,9 @@ foreach(group IN LISTS _groups)
       if(group STREQUAL "apps")
         add_dependencies(test_${group} depbench)  # CLI tests run the built binary
       endif()
+      if(group STREQUAL "perf")
+        add_dependencies(test_${group} depbench)  # bench flag tests run the binary
+      endif()
       if(group STREQUAL "suite")
         add_dependencies(test_${group} depbench)  # end-to-end suite tests run the binary
       endif()

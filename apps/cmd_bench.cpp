@@ -1,0 +1,186 @@
+// `depbench bench [--quick] [--json FILE|-]`: the performance figures of issue 7, measured in
+// one process (peak RSS in a fresh child of the same binary), printed as JSON.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "apps/run_support.h"
+#include "report/atomic_file.h"
+#include "report/perf.h"
+#include "sim/runner.h"
+
+namespace depbench::apps {
+namespace {
+
+struct BenchArgs {
+  bool quick = false;
+  std::string json = "-";
+  std::string scenario = std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_2_corridor.yaml";
+  std::string planner = "dep";
+  bool rss_child = false;  // hidden: run once, print VmHWM (MiB) and exit
+};
+
+// The child: a fresh process image, so VmHWM counts this one run and the binary, nothing the
+// parent measured before. Default run options; no files and no PNG (the renderer's OSMesa
+// buffer would dominate, and `depbench run --no-png` does not draw it either).
+int RssChild(const BenchArgs& args) {
+  const double baseline = report::ReadVmRssMb();
+  sim::Scenario scenario;
+  std::string error;
+  if (!LoadScenarioWithSettings(args.scenario, {}, &scenario, &error)) return BadInput(error);
+  const sim::RunRecord rec = sim::RunEpisode(scenario, args.planner, {}, scenario.seed);
+  if (rec.outcome == sim::Outcome::kError) return BadInput(rec.message);
+  std::printf("%.6f %.6f\n", report::ReadVmHwmMb(), baseline);
+  return kExitOk;
+}
+
+// Runs this binary again with the hidden flag and reads the peak and the baseline (MiB) it
+// prints; false on failure.
+bool ChildPeakRss(const BenchArgs& args, double* peak, double* baseline) {
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    dup2(fds[1], STDOUT_FILENO);
+    close(fds[0]);
+    close(fds[1]);
+    std::vector<std::string> argv_s = {"depbench", "bench", "--peak-rss-child", "--scenario",
+                                       args.scenario, "--planner", args.planner};
+    std::vector<char*> argv;
+    for (std::string& s : argv_s) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string out;
+  char buf[256];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n > 0) {
+      out.append(buf, static_cast<std::size_t>(n));
+    } else if (n == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+  return std::sscanf(out.c_str(), "%lf %lf", peak, baseline) == 2;
+}
+
+void Note(const std::string& s) { std::cerr << "bench: " << s << "\n"; }
+
+int Bench(const BenchArgs& args) {
+  if (args.rss_child) return RssChild(args);
+  sim::Scenario scenario;
+  std::string error;
+  if (!LoadScenarioWithSettings(args.scenario, {}, &scenario, &error)) return BadInput(error);
+  if (!sim::CheckPlanner(scenario, args.planner, {}, &error)) return BadInput(error);
+
+  report::BenchFigures f;
+  f.quick = args.quick;
+  f.scenario = scenario.name;
+  f.planner = args.planner;
+  f.machine = report::ReadMachineInfo();
+
+  // Peak RSS first, before this process has threads (fork + exec is safe either way).
+  if (!ChildPeakRss(args, &f.peak_rss_mb, &f.baseline_rss_mb)) Note("peak RSS child failed");
+  Note("peak_rss_mb " + std::to_string(f.peak_rss_mb) + " (before the run " +
+       std::to_string(f.baseline_rss_mb) + ")");
+
+  // Closed-loop run vs bare Box2D work, in interleaved pairs so that load changes on the
+  // machine hit both alike; one unmeasured pair first (caches, allocator, page faults).
+  f.repetitions = args.quick ? 5 : 15;
+  std::vector<double> run_wall, bare_wall, ratio;
+  for (int rep = -1; rep < f.repetitions; ++rep) {
+    const sim::RunRecord rec = sim::RunEpisode(scenario, args.planner, {}, scenario.seed);
+    if (rec.outcome == sim::Outcome::kError) return BadInput(rec.message);
+    const report::BareWorkload load = report::WorkloadOf(scenario, rec);
+    const double bare = report::TimeBareWork(scenario, rec, load);
+    if (rep < 0) continue;
+    f.sim_time_s = rec.sim_time_s;
+    f.steps = load.steps;
+    f.rays = load.rays;
+    f.trajectory_hash = rec.trajectory_hash;
+    run_wall.push_back(rec.wall_s);
+    bare_wall.push_back(bare);
+    ratio.push_back(bare > 0.0 ? rec.wall_s / bare : 0.0);
+  }
+  f.run_wall_s = report::Median(run_wall);
+  f.bare_wall_s = report::Median(bare_wall);
+  f.real_time_factor = f.run_wall_s > 0.0 ? f.sim_time_s / f.run_wall_s : 0.0;
+  f.overhead_ratio = report::Median(ratio);
+  Note("real_time_factor " + std::to_string(f.real_time_factor) + ", overhead_ratio " +
+       std::to_string(f.overhead_ratio));
+
+  // Planners on one fixed 360-beam scan: the scenario's first scan from the start pose.
+  const planners::Scan scan = report::FirstScan(scenario, scenario.seed);
+  const int samples = args.quick ? 101 : 501;
+  if (!report::PlannerMedianMicros(scenario, "dep", scan, samples, 50, &f.dep_median_us, &error) ||
+      !report::PlannerMedianMicros(scenario, "vph", scan, samples, 50, &f.vph_median_us, &error)) {
+    return BadInput(error);
+  }
+  Note("planner_median_us dep " + std::to_string(f.dep_median_us) + ", vph " +
+       std::to_string(f.vph_median_us));
+
+  // Throughput: the same jobs on 1 thread and on `cores` threads; best of the tries (the
+  // least disturbed by other work on the machine).
+  const int cores = f.machine.cores;
+  f.parallel_jobs = (args.quick ? 2 : 4) * cores;
+  const int tries = args.quick ? 2 : 3;
+  f.serial_wall_s = 0.0;
+  f.parallel_wall_s = 0.0;
+  for (int t = 0; t < tries; ++t) {
+    const double s = report::TimeParallelRuns(scenario, args.planner, scenario.seed,
+                                              f.parallel_jobs, 1);
+    const double p = report::TimeParallelRuns(scenario, args.planner, scenario.seed,
+                                              f.parallel_jobs, cores);
+    if (t == 0 || s < f.serial_wall_s) f.serial_wall_s = s;
+    if (t == 0 || p < f.parallel_wall_s) f.parallel_wall_s = p;
+  }
+  f.parallel_speedup = f.parallel_wall_s > 0.0 ? f.serial_wall_s / f.parallel_wall_s : 0.0;
+  Note("parallel_speedup " + std::to_string(f.parallel_speedup));
+
+  const std::string text = report::ToJson(f).dump(2) + "\n";
+  if (args.json == "-") {
+    std::cout << text;
+  } else if (!report::WriteFileAtomic(args.json, text, &error)) {
+    std::cerr << "depbench: " << error << "\n";
+    return 3;  // an I/O failure, as in `run`
+  } else {
+    std::cout << "bench: " << args.json << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Measure performance in this process: real_time_factor and overhead_ratio of one "
+      "closed-loop run of paper_4_2_corridor (default settings, planner dep) against the bare "
+      "Box2D steps and ray casts of the same run, planner_median_us of dep and vph on a fixed "
+      "360-beam scan, parallel_speedup of independent runs on all cores over one, peak_rss_mb "
+      "of one run (fresh child process, no PNG). Prints JSON (see docs/performance.md).");
+  cmd->add_flag("--quick", args->quick, "Fewer repetitions: done within about a minute on 2 cores");
+  cmd->add_option("--json", args->json, "Write the JSON to FILE ('-' = stdout, the default)");
+  cmd->add_option("--scenario", args->scenario,
+                  "Scenario of the closed-loop runs (default scenarios/paper_4_2_corridor.yaml)");
+  cmd->add_option("--planner", args->planner, "Planner of the closed-loop runs (default dep)");
+  cmd->add_flag("--peak-rss-child", args->rss_child)->group("");  // internal
+  cmd->callback([args, exit_code] { *exit_code = Bench(*args); });
+}
+
+}  // namespace depbench::apps

@@ -1,0 +1,364 @@
+#include "report/perf.h"
+
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <thread>
+
+#include <box2d/box2d.h>
+
+#include "planners/planner.h"
+#include "planners/registry.h"
+#include "sim/internal/world_builder.h"
+#include "sim/runner.h"
+#include "sim/simulation.h"
+
+namespace depbench::report {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+std::string Trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+std::string ReadFile(const char* path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Closest hit, ignoring the robot: the same clipping the simulator's LiDAR uses, so the
+// bare casts stop at the first obstacle too.
+class ClosestHit final : public b2RayCastCallback {
+ public:
+  explicit ClosestHit(const b2Body* ignore) : ignore_(ignore) {}
+  float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
+    if (fixture->GetBody() == ignore_) return -1.0f;
+    fraction_ = fraction;
+    return fraction;
+  }
+  float fraction() const { return fraction_; }
+
+ private:
+  const b2Body* ignore_;
+  float fraction_ = 1.0f;
+};
+
+double Json(double v) { return std::isfinite(v) ? v : 0.0; }
+
+}  // namespace
+
+std::string CpuModelFromCpuinfo(std::string_view cpuinfo) {
+  std::size_t pos = 0;
+  while (pos < cpuinfo.size()) {
+    std::size_t end = cpuinfo.find('\n', pos);
+    if (end == std::string_view::npos) end = cpuinfo.size();
+    const std::string_view line = cpuinfo.substr(pos, end - pos);
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string_view::npos) {
+        std::string model = Trim(line.substr(colon + 1));
+        if (!model.empty()) return model;
+      }
+    }
+    pos = end + 1;
+  }
+  return "unknown";
+}
+
+MachineInfo ReadMachineInfo() {
+  MachineInfo m;
+  m.cpu_model = CpuModelFromCpuinfo(ReadFile("/proc/cpuinfo"));
+  m.cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  utsname u{};
+  if (uname(&u) == 0) m.kernel = std::string(u.sysname) + " " + u.release + " " + u.machine;
+  std::istringstream load(ReadFile("/proc/loadavg"));
+  load >> m.load_1min;
+  return m;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const std::size_t n = values.size();
+  std::sort(values.begin(), values.end());
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+struct BareWorld::Impl {
+  explicit Impl(const sim::Scenario& s)
+      : scenario(s), world(b2Vec2(0.0f, 0.0f)) {
+    world.SetAllowSleeping(false);
+    b2BodyDef ground_def;
+    sim::internal::AddObstacles(world.CreateBody(&ground_def), s.world);
+    b2BodyDef def;
+    def.type = b2_dynamicBody;  // dynamic, as the simulator's: same contacts and solver work
+    def.position = b2Vec2(static_cast<float>(s.start.x), static_cast<float>(s.start.y));
+    def.angle = static_cast<float>(s.start.theta);
+    def.allowSleep = false;
+    robot = world.CreateBody(&def);
+    const std::vector<sim::Vec2> core =
+        sim::internal::InsetConvex(sim::BodyPolygon(s.robot), sim::internal::kBodyInset);
+    const b2PolygonShape shape = sim::internal::MakePolygonShape(core, "robot.body_polygon");
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = static_cast<float>(s.robot.mass / sim::internal::SignedArea(core));
+    robot->CreateFixture(&fixture);
+    const std::size_t n = static_cast<std::size_t>(std::max(1, s.lidar.beams));
+    dir_x.resize(n);
+    dir_y.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = s.robot.geometry.lidar_mount.theta +
+                       2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n);
+      dir_x[i] = std::cos(a);
+      dir_y[i] = std::sin(a);
+    }
+  }
+
+  const sim::Scenario& scenario;
+  b2World world;
+  b2Body* robot = nullptr;
+  std::vector<double> dir_x, dir_y;
+};
+
+BareWorld::BareWorld(const sim::Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+BareWorld::~BareWorld() = default;
+
+void BareWorld::SteerTo(const sim::Pose2& target) {
+  b2Body* b = impl_->robot;
+  const double dt = impl_->scenario.physics.dt;
+  const b2Vec2 p = b->GetPosition();
+  const double w = (target.theta - static_cast<double>(b->GetAngle())) / dt;
+  // Box2D's velocity is the centre of mass's: v_com = v_origin - w x (origin - com).
+  const b2Vec2 r = p - b->GetWorldCenter();
+  const double vx = (target.x - static_cast<double>(p.x)) / dt + w * static_cast<double>(r.y);
+  const double vy = (target.y - static_cast<double>(p.y)) / dt - w * static_cast<double>(r.x);
+  b->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
+  b->SetAngularVelocity(static_cast<float>(w));
+}
+
+void BareWorld::Step() {
+  const sim::PhysicsConfig& p = impl_->scenario.physics;
+  impl_->world.Step(static_cast<float>(p.dt), p.velocity_iterations, p.position_iterations);
+}
+
+double BareWorld::CastRays(std::int64_t first_beam, std::int64_t count) {
+  const Impl& m = *impl_;
+  const sim::LidarConfig& l = m.scenario.lidar;
+  const sim::Pose2& mount = m.scenario.robot.geometry.lidar_mount;
+  const b2Transform& xf = m.robot->GetTransform();
+  const double c = static_cast<double>(xf.q.c), s = static_cast<double>(xf.q.s);
+  const b2Vec2 from(xf.p.x + static_cast<float>(c * mount.x - s * mount.y),
+                    xf.p.y + static_cast<float>(s * mount.x + c * mount.y));
+  const std::int64_t n = static_cast<std::int64_t>(m.dir_x.size());
+  double sum = 0.0;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const std::size_t i = static_cast<std::size_t>((first_beam + k) % n);
+    const double dx = c * m.dir_x[i] - s * m.dir_y[i];
+    const double dy = s * m.dir_x[i] + c * m.dir_y[i];
+    const b2Vec2 to(from.x + static_cast<float>(l.range_max * dx),
+                    from.y + static_cast<float>(l.range_max * dy));
+    ClosestHit hit(m.robot);
+    m.world.RayCast(&hit, from, to);
+    sum += static_cast<double>(hit.fraction()) * l.range_max;
+  }
+  return sum;
+}
+
+sim::Pose2 BareWorld::pose() const {
+  const b2Vec2 p = impl_->robot->GetPosition();
+  return {static_cast<double>(p.x), static_cast<double>(p.y),
+          static_cast<double>(impl_->robot->GetAngle())};
+}
+
+BareWorkload WorkloadOf(const sim::Scenario& scenario, const sim::RunRecord& record) {
+  BareWorkload w;
+  w.steps = record.steps;
+  const double revolutions = record.sim_time_s * scenario.lidar.rate_hz;
+  // Rotating: beams at (i + 0.5) T / N, so floor(t N / T) of them by t (to the half beam).
+  // Not rotating: whole revolutions only.
+  w.rays = scenario.lidar.rotating
+               ? static_cast<std::int64_t>(std::floor(revolutions * scenario.lidar.beams))
+               : static_cast<std::int64_t>(std::floor(revolutions)) * scenario.lidar.beams;
+  return w;
+}
+
+double TimeBareWork(const sim::Scenario& scenario, const sim::RunRecord& record,
+                    const BareWorkload& load) {
+  // The poses to follow, unwrapped and interpolated per step before the clock starts.
+  const double dt = scenario.physics.dt;
+  std::vector<sim::Pose2> targets(static_cast<std::size_t>(std::max<std::int64_t>(0, load.steps)));
+  const auto& traj = record.trajectory;
+  std::size_t seg = 0;
+  // Logged headings are wrapped; the body needs them continuous.
+  std::vector<double> thetas(traj.size());
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    if (i == 0) {
+      thetas[i] = traj[i].truth.theta;
+      continue;
+    }
+    double d = traj[i].truth.theta - traj[i - 1].truth.theta;
+    while (d > std::numbers::pi) d -= 2.0 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2.0 * std::numbers::pi;
+    thetas[i] = thetas[i - 1] + d;
+  }
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const double t = static_cast<double>(k + 1) * dt;
+    if (traj.size() < 2) {
+      targets[k] = scenario.start;
+      continue;
+    }
+    while (seg + 2 < traj.size() && traj[seg + 1].t < t) ++seg;
+    const auto& a = traj[seg];
+    const auto& b = traj[seg + 1];
+    const double span = b.t - a.t;
+    const double u = span > 0.0 ? std::clamp((t - a.t) / span, 0.0, 1.0) : 1.0;
+    targets[k] = {a.truth.x + u * (b.truth.x - a.truth.x), a.truth.y + u * (b.truth.y - a.truth.y),
+                  thetas[seg] + u * (thetas[seg + 1] - thetas[seg])};
+  }
+
+  const auto start = Clock::now();
+  BareWorld world(scenario);
+  double sink = 0.0;
+  std::int64_t cast = 0;
+  for (std::int64_t k = 0; k < load.steps; ++k) {
+    world.SteerTo(targets[static_cast<std::size_t>(k)]);
+    world.Step();
+    // Rays due by the end of this step, spread evenly as the rotating head spreads them.
+    const std::int64_t due = load.rays * (k + 1) / load.steps;
+    if (due > cast) {
+      sink += world.CastRays(cast, due - cast);
+      cast = due;
+    }
+  }
+  const auto end = Clock::now();
+  volatile double keep = sink;
+  (void)keep;
+  return Seconds(start, end);
+}
+
+planners::Scan FirstScan(const sim::Scenario& scenario, std::uint64_t seed) {
+  sim::Simulation sim(scenario, seed);
+  while (!sim.scan_ready()) sim.Step();
+  return sim.TakeScan();
+}
+
+bool PlannerMedianMicros(const sim::Scenario& scenario, const std::string& planner_name,
+                         const planners::Scan& scan, int samples, int batch, double* median_us,
+                         std::string* error) {
+  std::unique_ptr<planners::Planner> planner = planners::CreatePlanner(planner_name, error);
+  if (!planner) return false;
+  std::string why;
+  planners::ParamMap params;
+  if (auto it = scenario.planner_params.find(planner_name); it != scenario.planner_params.end()) {
+    params = it->second;
+  }
+  if (!planner->Configure(params, &why)) {
+    if (error) *error = "planner '" + planner_name + "': " + why;
+    return false;
+  }
+  planner->Reset();
+  const planners::Pose2 pose = scenario.start;
+  const planners::Pose2 goal = scenario.goal;
+  const planners::PlannerInput in{scan, pose, goal, scenario.robot.geometry, 0.0};
+  double sink = 0.0;
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(samples));
+  for (int s = -1; s < samples; ++s) {  // s = -1: warm-up
+    const auto a = Clock::now();
+    for (int k = 0; k < batch; ++k) sink += planner->Plan(in).target.x();
+    const auto b = Clock::now();
+    if (s >= 0) us.push_back(Seconds(a, b) * 1e6 / batch);
+  }
+  volatile double keep = sink;
+  (void)keep;
+  *median_us = Median(std::move(us));
+  return true;
+}
+
+double TimeParallelRuns(const sim::Scenario& scenario, const std::string& planner_name,
+                        std::uint64_t seed, int jobs, int threads,
+                        std::vector<std::uint64_t>* hashes) {
+  std::vector<std::uint64_t> out(static_cast<std::size_t>(std::max(0, jobs)));
+  const int t = std::max(1, std::min(threads, jobs));
+  const auto start = Clock::now();
+  // Job j on thread j mod t: a static split, since the jobs are alike.
+  auto work = [&](int first) {
+    for (int j = first; j < jobs; j += t) {
+      const sim::RunRecord r = sim::RunEpisode(scenario, planner_name, {},
+                                               seed + static_cast<std::uint64_t>(j));
+      out[static_cast<std::size_t>(j)] = r.trajectory_hash;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < t; ++i) pool.emplace_back(work, i);
+  work(0);
+  for (std::thread& th : pool) th.join();
+  const double wall = Seconds(start, Clock::now());
+  if (hashes) *hashes = std::move(out);
+  return wall;
+}
+
+namespace {
+double StatusMb(const char* key) {
+  std::istringstream in(ReadFile("/proc/self/status"));
+  std::string line;
+  const std::string k(key);
+  while (std::getline(in, line)) {
+    if (line.rfind(k, 0) != 0) continue;
+    std::istringstream fields(line.substr(k.size()));
+    double kib = 0.0;
+    return (fields >> kib) ? kib / 1024.0 : 0.0;
+  }
+  return 0.0;
+}
+}  // namespace
+
+double ReadVmHwmMb() { return StatusMb("VmHWM:"); }
+double ReadVmRssMb() { return StatusMb("VmRSS:"); }
+
+nlohmann::json ToJson(const BenchFigures& f) {
+  nlohmann::json j;
+  j["real_time_factor"] = Json(f.real_time_factor);
+  j["overhead_ratio"] = Json(f.overhead_ratio);
+  j["planner_median_us"] = {{"dep", Json(f.dep_median_us)}, {"vph", Json(f.vph_median_us)}};
+  j["parallel_speedup"] = Json(f.parallel_speedup);
+  j["cores"] = f.machine.cores;
+  j["peak_rss_mb"] = Json(f.peak_rss_mb);
+  j["machine"] = {{"cpu", f.machine.cpu_model},
+                  {"cores", f.machine.cores},
+                  {"kernel", f.machine.kernel},
+                  {"load_1min", Json(f.machine.load_1min)}};
+  j["detail"] = {{"quick", f.quick},
+                 {"scenario", f.scenario},
+                 {"planner", f.planner},
+                 {"repetitions", f.repetitions},
+                 {"sim_time_s", Json(f.sim_time_s)},
+                 {"steps", f.steps},
+                 {"rays", f.rays},
+                 {"run_wall_s", Json(f.run_wall_s)},
+                 {"bare_wall_s", Json(f.bare_wall_s)},
+                 {"parallel_jobs", f.parallel_jobs},
+                 {"serial_wall_s", Json(f.serial_wall_s)},
+                 {"parallel_wall_s", Json(f.parallel_wall_s)},
+                 {"baseline_rss_mb", Json(f.baseline_rss_mb)},
+                 {"peak_rss_note", "one run (RunEpisode, default options) in a fresh child "
+                                   "process, PNG rendering off: VmHWM"},
+                 {"trajectory_hash", f.trajectory_hash}};
+  return j;
+}
+
+}  // namespace depbench::report

@@ -1,0 +1,130 @@
+// Performance measurement shared by `depbench bench` and bench/*_bench.cpp (issue 7): the
+// bare Box2D work a run cannot avoid, fixed planner inputs, and the figures' JSON.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "planners/scan.h"
+#include "sim/run_record.h"
+#include "sim/scenario.h"
+
+namespace depbench::report {
+
+/// The machine a measurement ran on.
+struct MachineInfo {
+  std::string cpu_model;  // "model name" of /proc/cpuinfo, "unknown" when absent
+  int cores = 0;          // std::thread::hardware_concurrency()
+  std::string kernel;     // uname: sysname release machine
+  double load_1min = 0.0;  // /proc/loadavg when measured (other work on the machine)
+};
+MachineInfo ReadMachineInfo();
+
+/// The first "model name" value of a /proc/cpuinfo text, trimmed; "unknown" when absent.
+std::string CpuModelFromCpuinfo(std::string_view cpuinfo);
+
+/// Median of `values` (mean of the two middle ones for an even count); 0 when empty.
+double Median(std::vector<double> values);
+
+/// The scenario's world and robot as bare Box2D, without motors, odometry, noise, planner or
+/// logging: what a run must do at the least. The robot body is kinematic and follows a
+/// logged trajectory, so it moves (and its rays start) where the run's robot went.
+class BareWorld {
+ public:
+  explicit BareWorld(const sim::Scenario& scenario);
+  ~BareWorld();
+  BareWorld(const BareWorld&) = delete;
+  BareWorld& operator=(const BareWorld&) = delete;
+
+  /// Sets the body's velocity so that it reaches `target` (world frame) one step from now.
+  void SteerTo(const sim::Pose2& target);
+  /// One b2World::Step with the scenario's dt and iterations.
+  void Step();
+  /// Casts `count` rays from the body's LiDAR mount, beams first_beam, first_beam + 1, ...
+  /// (mod lidar.beams) at the scanner's beam angles, each stopping at the closest obstacle;
+  /// returns the sum of the ranges in metres (range_max for no hit), so nothing is optimised
+  /// away.
+  double CastRays(std::int64_t first_beam, std::int64_t count);
+
+  sim::Pose2 pose() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// What a run's bare work is: its physics steps and ray casts.
+struct BareWorkload {
+  std::int64_t steps = 0;
+  std::int64_t rays = 0;
+};
+
+/// Steps and rays of `record`: record.steps steps; floor(sim_time * rate_hz * beams) rays
+/// (rotating acquisition casts beams evenly in time; non-rotating casts whole scans).
+BareWorkload WorkloadOf(const sim::Scenario& scenario, const sim::RunRecord& record);
+
+/// Wall seconds of `load` on a fresh BareWorld: the body follows `record`'s trajectory (its
+/// logged truth poses, linearly interpolated per step) and the rays are spread evenly over
+/// the steps at the LiDAR's beam angles.
+double TimeBareWork(const sim::Scenario& scenario, const sim::RunRecord& record,
+                    const BareWorkload& load);
+
+/// The first complete scan of `scenario` (seed `seed`) with the robot standing at the start:
+/// a fixed, realistic planner input.
+planners::Scan FirstScan(const sim::Scenario& scenario, std::uint64_t seed);
+
+/// Median microseconds of one planner->Plan() call on `scan` (the start pose and goal of
+/// `scenario`), over `samples` batches of `batch` calls after a warm-up of one batch.
+/// False with a message when the planner does not exist.
+bool PlannerMedianMicros(const sim::Scenario& scenario, const std::string& planner_name,
+                         const planners::Scan& scan, int samples, int batch, double* median_us,
+                         std::string* error);
+
+/// Runs `jobs` RunEpisode calls of `planner_name` on `scenario` (seeds seed, seed + 1, ...)
+/// spread over `threads` threads; returns wall seconds. `hashes` (optional) gets each
+/// job's trajectory_hash in job order.
+double TimeParallelRuns(const sim::Scenario& scenario, const std::string& planner_name,
+                        std::uint64_t seed, int jobs, int threads,
+                        std::vector<std::uint64_t>* hashes = nullptr);
+
+/// VmHWM (peak resident set) of /proc/self/status as MiB, 0 when unreadable.
+double ReadVmHwmMb();
+/// VmRSS (resident set now) of /proc/self/status as MiB, 0 when unreadable.
+double ReadVmRssMb();
+
+/// Every figure of `depbench bench`.
+struct BenchFigures {
+  bool quick = false;
+  std::string scenario;         // scenario name
+  std::string planner;          // planner of the closed-loop runs
+  int repetitions = 0;          // interleaved (run, bare) pairs
+  double sim_time_s = 0.0;      // simulated seconds of one run
+  std::int64_t steps = 0;       // physics steps of one run
+  std::int64_t rays = 0;        // ray casts of one run
+  double run_wall_s = 0.0;      // median wall seconds of one run
+  double bare_wall_s = 0.0;     // median wall seconds of the bare work
+  double real_time_factor = 0.0;  // sim_time_s / run_wall_s
+  double overhead_ratio = 0.0;    // median over the pairs of run wall / bare wall
+  double dep_median_us = 0.0;
+  double vph_median_us = 0.0;
+  int parallel_jobs = 0;
+  double serial_wall_s = 0.0;    // the jobs on 1 thread
+  double parallel_wall_s = 0.0;  // the jobs on `cores` threads
+  double parallel_speedup = 0.0;  // serial / parallel
+  double peak_rss_mb = 0.0;       // one run in a fresh child process, PNGs off
+  double baseline_rss_mb = 0.0;   // that child's VmRSS before the run: binary and libraries
+  std::uint64_t trajectory_hash = 0;  // of the measured run (same in every repetition)
+  MachineInfo machine;
+};
+
+/// The JSON printed by `depbench bench`: the issue's keys at the top level
+/// (real_time_factor, overhead_ratio, planner_median_us {dep, vph}, parallel_speedup, cores,
+/// peak_rss_mb, machine {cpu, cores, kernel, load_1min}) and the raw numbers under "detail".
+nlohmann::json ToJson(const BenchFigures& figures);
+
+}  // namespace depbench::report

@@ -1,0 +1,139 @@
+// report/perf.h logic and the `depbench bench` JSON shape. No timing asserts (issue 7).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <sys/wait.h>
+
+#include "report/perf.h"
+#include "sim/runner.h"
+#include "sim/scenario_io.h"
+
+namespace depbench::report {
+namespace {
+
+sim::Scenario Corridor() {
+  sim::Scenario s;
+  std::string error;
+  EXPECT_TRUE(sim::LoadScenarioFile(
+      std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_2_corridor.yaml", &s, &error))
+      << error;
+  return s;
+}
+
+TEST(Perf, CpuModelIsTheFirstModelNameTrimmed) {
+  EXPECT_EQ(CpuModelFromCpuinfo("processor\t: 0\nmodel name\t:  Intel(R) Xeon(R) X  \n"
+                                "model name\t: Other\n"),
+            "Intel(R) Xeon(R) X");
+  EXPECT_EQ(CpuModelFromCpuinfo("processor\t: 0\nHardware\t: BCM2835\n"), "unknown");
+  EXPECT_EQ(CpuModelFromCpuinfo(""), "unknown");
+}
+
+TEST(Perf, MedianOddEvenEmpty) {
+  EXPECT_DOUBLE_EQ(Median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(Median({4.0, 1.0, 3.0, 2.0}), 2.5);  // (2 + 3) / 2
+  EXPECT_DOUBLE_EQ(Median({}), 0.0);
+}
+
+TEST(Perf, WorkloadCountsStepsAndBeams) {
+  sim::Scenario s = Corridor();
+  sim::RunRecord r;
+  r.steps = 2000;
+  r.sim_time_s = 10.0;
+  // Rotating, 360 beams at 5.5 Hz: 10 s * 5.5 * 360 = 19800 beams.
+  BareWorkload w = WorkloadOf(s, r);
+  EXPECT_EQ(w.steps, 2000);
+  EXPECT_EQ(w.rays, 19800);
+  // Not rotating: whole revolutions only, floor(10.1 * 5.5) = floor(55.55) = 55 -> 19800.
+  s.lidar.rotating = false;
+  r.sim_time_s = 10.1;
+  EXPECT_EQ(WorkloadOf(s, r).rays, 55 * 360);
+}
+
+TEST(Perf, BareRaysStopAtTheCorridorWalls) {
+  const sim::Scenario s = Corridor();
+  BareWorld world(s);
+  // Robot at (0, 0) heading +x, LiDAR 0.35 m ahead. Beam 0 (+x) meets the far wall's face at
+  // x = 4.95 - 0.05: 4.90 - 0.35 = 4.55 m. Beam 90 (+y) meets the left wall's face at
+  // y = 0.95 - 0.05 = 0.90 m. Beam 270 (-y): the right wall, 0.90 m.
+  EXPECT_NEAR(world.CastRays(0, 1), 4.55, 1e-4);
+  EXPECT_NEAR(world.CastRays(90, 1), 0.90, 1e-4);
+  EXPECT_NEAR(world.CastRays(270, 1), 0.90, 1e-4);
+  // Beams wrap modulo 360: beam 360 is beam 0; two beams sum.
+  EXPECT_NEAR(world.CastRays(360, 1), 4.55, 1e-4);
+  EXPECT_NEAR(world.CastRays(90, 1) + world.CastRays(270, 1), world.CastRays(0, 1) - 2.75, 1e-4);
+}
+
+TEST(Perf, BareBodyFollowsTheTarget) {
+  const sim::Scenario s = Corridor();
+  BareWorld world(s);
+  // 0.01 m ahead and 0.02 rad in one 5 ms step. The velocity is set to first order: the
+  // origin misses by about |origin - com| * dtheta^2 / 2 = 0.2 * 0.0004 / 2 = 4e-5 m.
+  world.SteerTo({0.01, 0.0, 0.02});
+  world.Step();
+  EXPECT_NEAR(world.pose().x, 0.01, 1e-4);
+  EXPECT_NEAR(world.pose().y, 0.0, 1e-4);
+  EXPECT_NEAR(world.pose().theta, 0.02, 1e-6);
+}
+
+TEST(Perf, ParallelRunsGiveTheSerialHashes) {
+  sim::Scenario s = Corridor();
+  s.limits.time_limit = 1.0;  // short runs: this checks results, not speed
+  std::vector<std::uint64_t> serial, parallel;
+  TimeParallelRuns(s, "dep", 7, 3, 1, &serial);
+  TimeParallelRuns(s, "dep", 7, 3, 2, &parallel);
+  ASSERT_EQ(serial.size(), 3u);
+  EXPECT_EQ(serial, parallel);
+  EXPECT_NE(serial[0], serial[1]);  // seeds 7 and 8 differ in noise
+  EXPECT_EQ(serial[0], sim::RunEpisode(s, "dep", {}, 7).trajectory_hash);
+}
+
+TEST(Perf, FirstScanIsAFull360BeamScan) {
+  const sim::Scenario s = Corridor();
+  const planners::Scan scan = FirstScan(s, 1);
+  ASSERT_EQ(scan.ranges.size(), 360u);
+  // One revolution at 5.5 Hz ends at 1 / 5.5 = 0.1818 s; beam 359 at (359.5 / 360) of it.
+  EXPECT_NEAR(scan.stamp_s, 359.5 / 360.0 / 5.5, 1e-9);
+  // Beam 90 sees the left wall 0.90 m away, give or take the noise (0.002 + 1 % = 0.011 m).
+  EXPECT_NEAR(scan.ranges[90], 0.90, 0.06);
+}
+
+TEST(Perf, JsonHasTheIssueKeys) {
+  BenchFigures f;
+  f.real_time_factor = 1200.0;
+  f.overhead_ratio = 1.1;
+  f.dep_median_us = 3.0;
+  f.vph_median_us = 12.0;
+  f.parallel_speedup = 1.9;
+  f.peak_rss_mb = 9.5;
+  f.machine.cores = 2;
+  f.machine.cpu_model = "cpu";
+  f.machine.kernel = "Linux";
+  const nlohmann::json j = ToJson(f);
+  EXPECT_DOUBLE_EQ(j.at("real_time_factor").get<double>(), 1200.0);
+  EXPECT_DOUBLE_EQ(j.at("overhead_ratio").get<double>(), 1.1);
+  EXPECT_DOUBLE_EQ(j.at("planner_median_us").at("dep").get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(j.at("planner_median_us").at("vph").get<double>(), 12.0);
+  EXPECT_DOUBLE_EQ(j.at("parallel_speedup").get<double>(), 1.9);
+  EXPECT_EQ(j.at("cores").get<int>(), 2);
+  EXPECT_DOUBLE_EQ(j.at("peak_rss_mb").get<double>(), 9.5);
+  EXPECT_EQ(j.at("machine").at("cpu").get<std::string>(), "cpu");
+  EXPECT_EQ(j.at("machine").at("kernel").get<std::string>(), "Linux");
+  f.overhead_ratio = std::numeric_limits<double>::infinity();  // JSON has no inf: 0
+  EXPECT_DOUBLE_EQ(ToJson(f).at("overhead_ratio").get<double>(), 0.0);
+}
+
+TEST(Perf, BenchRefusesBadFlagsWithExit2) {
+  const std::string cmd = std::string(DEPBENCH_CLI) + " bench --no-such-flag 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string bad = std::string(DEPBENCH_CLI) + " bench --scenario /nonexistent.yaml 2>/dev/null";
+  const int status2 = std::system(bad.c_str());
+  ASSERT_TRUE(WIFEXITED(status2));
+  EXPECT_EQ(WEXITSTATUS(status2), 2);
+}
+
+}  // namespace
+}  // namespace depbench::report
