@@ -45,6 +45,8 @@ bool DepConfig::Validate(std::string* error) const {
     return Fail(error, "reach_margin", "a finite distance, m (negative: no test)", reach_margin);
   if (!std::isfinite(reach_max_scale) || reach_max_scale < 1.0 || reach_max_scale > 10.0)
     return Fail(error, "reach_max_scale", "a factor in [1, 10]", reach_max_scale);
+  if (gap_middle != 0.0 && gap_middle != 1.0)
+    return Fail(error, "gap_middle", "0 (off) or 1 (on)", gap_middle);
   return true;
 }
 
@@ -66,6 +68,9 @@ std::vector<ParamBinding> DepParamBindings(DepConfig* c) {
        "0.1 (negative: off, the paper)"},
       {"reach_max_scale", &c->reach_max_scale,
        "unreachable evasion points move out up to this multiple of d_int; 2 (1: drop only)"},
+      {"gap_middle", &c->gap_middle,
+       "1: the middle of each valid gap under pi is a candidate too (needs reach_margin >= 0); "
+       "0: off"},
   };
 }
 
@@ -243,6 +248,13 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
         diagnostics_.candidates.push_back(
             dep::ScoreCandidate(point, in.pose, goal, config_, false));
       }
+    }
+    if (config_.gap_middle == 0.0 || s.gamma >= std::numbers::pi) continue;
+    Vec2 middle;
+    if (dep::ReachableGapMiddle(returns_, scan.ranges, table_, lidar, in.pose, robot,
+                                config_.reach_margin, s, &middle)) {
+      diagnostics_.candidates.push_back(
+          dep::ScoreCandidate(middle, in.pose, goal, config_, false));
     }
   }
 

@@ -56,6 +56,12 @@ struct DepConfig {
   /// drops it. Ours; 2.0 (d_int up to 1.5 m) is about the gap the robot needs beyond a corner
   /// of an L corridor a little wider than C_min. 1 only drops (never moves) failing points.
   double reach_max_scale = 2.0;
+  /// Ours (docs/dep.md, "Middle of a gap"): with the reachability test on, every valid gap
+  /// under pi also offers the middle of its chord (Eq. (16)) as a candidate, pulled toward the
+  /// axle (1, 0.75, 0.5 of the way) until reachable. 1 on, 0 off. Near a corner the edge points
+  /// fail the test while the gap itself is passable; the middle keeps C_min / 2 >= d_int from
+  /// both edges, and without it the cheapest survivor could lie behind the robot.
+  double gap_middle = 1.0;
 
   /// False with a message naming the field and what is allowed when a value is out of range.
   bool Validate(std::string* error) const;

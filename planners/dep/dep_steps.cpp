@@ -231,6 +231,47 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
   }
 }
 
+bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
+                        const BeamTable& table, const Pose2& lidar_pose,
+                        const Pose2& robot_pose, const RobotGeometry& robot, double margin,
+                        const Segment& segment, Vec2* point) {
+  const int n = static_cast<int>(ranges.size());
+  const auto edge_point = [&](int i) {
+    const double a = lidar_pose.theta + BeamAngle(i, n);
+    const double d = ranges[static_cast<std::size_t>(i)];
+    return Vec2(lidar_pose.x + d * std::cos(a), lidar_pose.y + d * std::sin(a));
+  };
+  const Vec2 l = edge_point(segment.left_edge);
+  const Vec2 r = edge_point(segment.right_edge);
+  const Vec2 middle = 0.5 * (l + r);
+  const Vec2 axle = robot_pose.position();
+  // Back out of the gap along its axis (the chord's normal, toward the LiDAR) first: at a
+  // corner that is the middle of the crossing, from where the turn into the gap is clear;
+  // then toward the axle.
+  Vec2 normal(-(r - l).y(), (r - l).x());
+  if (normal.norm() > 1e-9) normal.normalize();
+  if (normal.dot(lidar_pose.position() - middle) < 0.0) normal = -normal;
+  constexpr int kBack = 8;  // 0 to 1.75 m in 0.25 m steps: about a corridor width and more
+  constexpr int kToward = 2;
+  // A point backed out to the axle itself would be no move at all (the PD, and J_angle, see
+  // no direction in it); half a body width away is the least that still sets a heading.
+  const double min_away = robot.half_width() + margin;
+  for (int k = 0; k < kBack + kToward; ++k) {
+    const Vec2 p = k < kBack ? Vec2(middle + 0.25 * k * normal)
+                             : Vec2(axle + (k == kBack ? 0.75 : 0.5) * (middle - axle));
+    if (k < kBack && (p - axle).norm() < min_away) continue;
+    const Vec2 d = p - axle;
+    if (!(d.norm() > 1e-9)) return false;
+    if (PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin) &&
+        TurnClear(returns, ranges, table, lidar_pose, robot_pose, std::atan2(d.y(), d.x()),
+                  robot, margin)) {
+      *point = p;
+      return true;
+    }
+  }
+  return false;
+}
+
 Visibility CheckGoalVisible(std::span<const int> collision, std::span<const double> ranges,
                             const BeamTable& table, double min_collision_range,
                             const Pose2& lidar_pose, const Vec2& goal, double half_width) {

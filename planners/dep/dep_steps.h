@@ -140,6 +140,14 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
                            const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                            int edge, double d_int, double side, double max_scale, Vec2* point);
 
+/// Ours: the middle of `segment`'s chord (between the returns of its two edges, Eq. (16)),
+/// or the point 0.75 or 0.5 of the way to it from the axle, whichever is first reachable as in
+/// ReachableEvasionPoint. Writes it and returns true; false (`point` untouched) when none is.
+bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
+                        const BeamTable& table, const Pose2& lidar_pose,
+                        const Pose2& robot_pose, const RobotGeometry& robot, double margin,
+                        const Segment& segment, Vec2* point);
+
 struct Visibility {
   bool closer = false;         // (a) d(LiDAR, P_g) < min d_i over collision beams
   bool corridor_free = false;  // (b) CorridorFree to the goal

@@ -137,7 +137,15 @@ TEST(DepPlanner, GapJustWiderThanCMinLetsTheGoalThrough) {
   const PlannerOutput out = rig.Plan();
   EXPECT_TRUE(rig.diag().goal_visible);
   EXPECT_EQ(rig.diag().evasion_left.size(), 2u);
-  ASSERT_EQ(rig.diag().candidates.size(), 5u);  // goal + 2 x 2
+  // goal + 2 x 2 + the front gap's middle (gap_middle; the back segment, gamma >= pi, has
+  // none): chord returns (1.51 cos30, +-0.755) in the LiDAR frame, middle (1.307699, 0) + the
+  // 0.35 m mount = (1.657699, 0) on the axis, clear of both posts (0.755 > 0.4 + 0.1):
+  // J = (1.657699 + 3.342301) / 4 + 0 = 1.25, a tie the goal wins as the earlier candidate.
+  ASSERT_EQ(rig.diag().candidates.size(), 6u);
+  EXPECT_FALSE(rig.diag().candidates[5].is_goal);
+  EXPECT_NEAR(rig.diag().candidates[5].point.x(), 0.35 + 1.51 * std::cos(kPi / 6.0), kTol);
+  EXPECT_NEAR(rig.diag().candidates[5].point.y(), 0.0, kTol);
+  EXPECT_NEAR(rig.diag().candidates[5].cost, 1.25, kTol);
   EXPECT_TRUE(rig.diag().candidates[0].is_goal);
   EXPECT_NEAR(rig.diag().candidates[0].cost, 1.25, kTol);
   // Front pair: P_L beside i_L = 330, (2.032698, -0.105481) (see the steps test).
@@ -260,6 +268,10 @@ TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
   ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
   EXPECT_NEAR(rig.diag().evasion_left[0].x(), -1.7568423297592952, 1e-9);
   EXPECT_NEAR(rig.diag().evasion_left[0].y(), 0.23174510685872457, 1e-9);
+  // gap_middle: the chord's middle (-1.416348, 0) lies straight behind; turning 180 deg
+  // about the axle, the inflated corner (hypot(0.65 + 0.1, 0.4 + 0.1) = 0.901 m) reaches the
+  // walls 0.9 m off: not reachable, no candidate; P_L remains.
+  ASSERT_EQ(rig.diag().candidates.size(), 2u);
   EXPECT_NEAR(out.target.x(), -1.7568423297592952, 1e-9);
   EXPECT_EQ(out.motion, Motion::kRotateInPlace);  // 172.5 deg off the heading
   EXPECT_EQ(rig.mode(), "evasion");
@@ -351,7 +363,8 @@ TEST(DepPlanner, TurningOnTheSpotLastsUntilAligned) {
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   Rig rig;
   const ParamMap p = rig.planner->Parameters();
-  EXPECT_EQ(p.size(), 10u);
+  EXPECT_EQ(p.size(), 11u);
+  EXPECT_EQ(p.at("gap_middle"), 1.0);
   EXPECT_EQ(p.at("reach_margin"), 0.1);
   EXPECT_EQ(p.at("reach_max_scale"), 2.0);
   EXPECT_EQ(p.at("d_max"), 2.0);
