@@ -254,12 +254,15 @@ bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ra
   constexpr int kBack = 8;  // 0 to 1.75 m in 0.25 m steps: about a corridor width and more
   constexpr int kToward = 2;
   // A point backed out to the axle itself would be no move at all (the PD, and J_angle, see
-  // no direction in it); half a body width away is the least that still sets a heading.
-  const double min_away = robot.half_width() + margin;
+  // no direction in it). 0.2 m: measured; half a body width (0.5 m) dropped the crossing
+  // points of l_corridor (16/20 -> 8/20 seeds).
+  const double min_away = 0.2;
   for (int k = 0; k < kBack + kToward; ++k) {
     const Vec2 p = k < kBack ? Vec2(middle + 0.25 * k * normal)
                              : Vec2(axle + (k == kBack ? 0.75 : 0.5) * (middle - axle));
-    if (k < kBack && (p - axle).norm() < min_away) continue;
+    // Nor past the axle along the gap's axis: that point leads away from the gap (half a
+    // step of slack keeps the middle of a crossing level with the axle).
+    if (k < kBack && ((p - axle).norm() < min_away || (axle - p).dot(normal) < -0.125)) continue;
     const Vec2 d = p - axle;
     if (!(d.norm() > 1e-9)) return false;
     if (PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin) &&
