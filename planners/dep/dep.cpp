@@ -136,6 +136,21 @@ class DepPlanner final : public Planner {
   PlannerOutput Emit(const PlannerInput& in, const Vec2& target, bool is_goal, const char* mode,
                      double turn_threshold);
 
+  // Ours (docs/dep.md): with the reachability test on, a fallback turn on the spot whose
+  // sweep would touch a return becomes a stop (mode "blocked-turn").
+  PlannerOutput GuardTurn(const PlannerInput& in, PlannerOutput out) {
+    if (config_.reach_margin < 0.0 || out.motion != Motion::kRotateInPlace) return out;
+    const Vec2 d = out.target - in.pose.position();
+    if (dep::TurnClear(returns_, in.scan.ranges, table_, dep::LidarPose(in.pose, in.robot),
+                       in.pose, std::atan2(d.y(), d.x()), in.robot, 0.0)) {
+      return out;
+    }
+    out.motion = Motion::kStop;
+    rotating_ = false;
+    diagnostics_.mode = "blocked-turn";
+    return out;
+  }
+
   DepConfig config_;
   dep::BeamTable table_;
   std::vector<int> collision_;
@@ -287,7 +302,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
       dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int);
   if (last_clear && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 keep = last_target_;
-    return Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_);
+    return GuardTurn(in, Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_));
   }
   // Else face the widest opening (the way out of a U lies there) and drive into it once
   // aligned; enclosed, only turn toward the longest return.
@@ -300,7 +315,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     out.motion = Motion::kRotateInPlace;
     rotating_ = true;
   }
-  return out;
+  return GuardTurn(in, out);
 }
 
 }  // namespace
