@@ -282,8 +282,17 @@ TEST(DepPlanner, NoCandidateTurnsTowardTheWidestOpening) {
   // chord 2 sin 11 = 0.382 < 1.5: invalid; goal (5, 0) hidden by the ring. The opening's
   // middle is 169 + 11 = 180 deg: target = LiDAR + 2 (cos pi, sin pi) = (-1.65, 0),
   // bearing pi from the axle: turn on the spot.
+  // The turn itself would not fit: the front corner, hypot(0.65, 0.4) = 0.763 m from the
+  // axle, sweeps out to 0.35 + 0.763 = 1.113 m from the LiDAR, past the 1 m ring. With the
+  // reachability test on (default) the turn is blocked: a stop, same target.
   Rig rig;
   SetArc(&rig.scan, -169, 169, 1.0);
+  const PlannerOutput blocked = rig.Plan();
+  EXPECT_EQ(rig.mode(), "blocked-turn");
+  EXPECT_EQ(blocked.motion, Motion::kStop);
+  EXPECT_NEAR(blocked.target.x(), -1.65, kTol);
+  // The fallback rule itself, without the test (reach_margin < 0: the paper's points).
+  ASSERT_TRUE(rig.planner->Configure({{"reach_margin", -1.0}}, nullptr));
   const PlannerOutput out = rig.Plan();
   EXPECT_TRUE(rig.diag().candidates.empty());
   EXPECT_EQ(rig.mode(), "turn-widest");
@@ -439,7 +448,7 @@ struct Trace {
 
 // Ring 1.95 (no candidate: its mode depends on what came before), wall (evasion), ring 1.95
 // again (keep-turn: the wall cycle's target needed a turn on the spot, and it stays
-// reachable inside the ring, so the turn is finished toward it), then a ring with a hole behind from another pose (turn-widest).
+// reachable inside the ring, so the turn is finished toward it), then a ring with a hole behind from another pose (its turn is blocked: blocked-turn).
 Trace RunSequence(Rig* rig) {
   Trace t;
   auto cycle = [&](const Pose2& pose) {
@@ -470,7 +479,7 @@ TEST(DepState, ResetGivesIdenticalReruns) {
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Trace first = RunSequence(&rig);
   EXPECT_EQ(first.modes,
-            (std::vector<std::string>{"enclosed", "evasion", "keep-turn", "turn-widest"}));
+            (std::vector<std::string>{"enclosed", "evasion", "keep-turn", "blocked-turn"}));
   rig.planner->Reset();
   const Trace second = RunSequence(&rig);
   ASSERT_EQ(first.numbers.size(), second.numbers.size());
@@ -482,9 +491,10 @@ TEST(DepState, ResetGivesIdenticalReruns) {
   // (0.2 + 0.35 cos0.3, 0.1 + 0.35 sin0.3) = (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))
   // = (-1.376, -0.388), 1.769 m from the LiDAR at (0.35, 0); ring points with along <= 1.769
   // have cos(phi) <= 0.907, lateral >= 1.95 * 0.421 = 0.82 > 0.75: free, so it is kept;
-  // the hole cycle was turning on the spot, so it is kept as the turn's target (keep-turn).
+  // the hole cycle's turn was blocked (the 1 m ring is inside the body's sweep, see
+  // NoCandidateTurnsTowardTheWidestOpening), so no turn is under way: it is kept as keep-last.
   const Trace third = RunSequence(&rig);
-  EXPECT_EQ(third.modes[0], "keep-turn");
+  EXPECT_EQ(third.modes[0], "keep-last");
 }
 
 TEST(DepState, DiagnosticsDoNotReallocateOnceWarm) {
