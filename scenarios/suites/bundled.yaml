@@ -16,6 +16,8 @@ scenarios:
   - file: ../paper_4_2_corridor.yaml
 planners:
   - dep
+  # DEP as the paper writes it: no reachability test on the evasion points (docs/dep.md).
+  - {label: dep_paper, planner: dep, params: {reach_margin: -1}}
   - vph
   - vph_noclip
   - direct
