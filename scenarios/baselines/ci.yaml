@@ -1,6 +1,6 @@
 # Baseline of scenarios/suites/ci.yaml for `depbench check` (docs/suites.md, "The gate").
 #
-# Measured: `depbench suite scenarios/suites/ci.yaml -j 2` at commit of this file (15 trials
+# Measured: `depbench suite scenarios/suites/ci.yaml -j 2` on 2026-12-12 after the DEP gap_middle change (15 trials
 # per group; the measured count is in each comment). How each number was chosen:
 #   min_success_rate  = the measured rate less 0.10, rounded down to a multiple of 0.05, and
 #                       never below 0. The gate already forgives noise (a group fails only when
@@ -12,15 +12,15 @@
 # Groups measured at 0 successes are kept with min_success_rate 0: they cannot regress, but a
 # group that disappears from the summary still fails the gate.
 groups:
-  # measured 6/15 = 0.400, median time 46.99 s; passes with >= 2/15
-  - {planner: dep, scenario: clutter, min_success_rate: 0.30, max_median_time_s: 59}
-  # measured 0/15 = 0.000; passes with >= 0/15
-  - {planner: dep, scenario: l_corridor, min_success_rate: 0.00}
+  # measured 9/15 = 0.600, median time 69.48 s; passes with >= 4/15
+  - {planner: dep, scenario: clutter, min_success_rate: 0.50, max_median_time_s: 87}
+  # measured 15/15 = 1.000, median time 31.62 s; passes with >= 12/15
+  - {planner: dep, scenario: l_corridor, min_success_rate: 0.90, max_median_time_s: 40}
   # measured 0/15 = 0.000; passes with >= 0/15
   - {planner: dep, scenario: u_shape, min_success_rate: 0.00}
-  # measured 13/15 = 0.867, median time 50.40 s; passes with >= 8/15
+  # measured 13/15 = 0.867, median time 49.72 s; passes with >= 8/15
   - {planner: vph, scenario: clutter, min_success_rate: 0.75, max_median_time_s: 63}
-  # measured 13/15 = 0.867, median time 33.24 s; passes with >= 8/15
-  - {planner: vph, scenario: l_corridor, min_success_rate: 0.75, max_median_time_s: 42}
-  # measured 6/15 = 0.400, median time 55.49 s; passes with >= 2/15
-  - {planner: vph, scenario: u_shape, min_success_rate: 0.30, max_median_time_s: 70}
+  # measured 15/15 = 1.000, median time 33.50 s; passes with >= 12/15
+  - {planner: vph, scenario: l_corridor, min_success_rate: 0.90, max_median_time_s: 42}
+  # measured 3/15 = 0.200, median time 49.94 s; passes with >= 0/15
+  - {planner: vph, scenario: u_shape, min_success_rate: 0.10, max_median_time_s: 63}
