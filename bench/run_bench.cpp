@@ -7,6 +7,7 @@
 #include <iostream>
 #include <string>
 
+#include "bench/bench_inputs.h"
 #include "sim/runner.h"
 #include "sim/scenario_io.h"
 
@@ -14,19 +15,7 @@ namespace {
 
 using depbench::sim::Scenario;
 
-const Scenario& Corridor() {
-  static const Scenario s = [] {
-    Scenario out;
-    std::string error;
-    if (!depbench::sim::LoadScenarioFile(
-            std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_2_corridor.yaml", &out, &error)) {
-      std::cerr << error << "\n";
-      std::exit(2);
-    }
-    return out;
-  }();
-  return s;
-}
+using depbench::bench::Corridor;
 
 void RunCorridor(benchmark::State& state, const char* planner) {
   const Scenario& s = Corridor();

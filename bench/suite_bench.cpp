@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "bench/bench_inputs.h"
 #include "report/perf.h"
 #include "sim/scenario_io.h"
 
@@ -16,19 +17,7 @@ namespace {
 
 using depbench::sim::Scenario;
 
-const Scenario& Corridor() {
-  static const Scenario s = [] {
-    Scenario out;
-    std::string error;
-    if (!depbench::sim::LoadScenarioFile(
-            std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_2_corridor.yaml", &out, &error)) {
-      std::cerr << error << "\n";
-      std::exit(2);
-    }
-    return out;
-  }();
-  return s;
-}
+using depbench::bench::Corridor;
 
 constexpr int kJobs = 4;
 

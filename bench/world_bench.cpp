@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "bench/bench_inputs.h"
 #include "report/perf.h"
 #include "sim/scenario_io.h"
 #include "sim/simulation.h"
@@ -18,19 +19,7 @@ namespace {
 using depbench::report::BareWorld;
 using depbench::sim::Scenario;
 
-const Scenario& Corridor() {
-  static const Scenario s = [] {
-    Scenario out;
-    std::string error;
-    if (!depbench::sim::LoadScenarioFile(
-            std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/paper_4_2_corridor.yaml", &out, &error)) {
-      std::cerr << error << "\n";
-      std::exit(2);
-    }
-    return out;
-  }();
-  return s;
-}
+using depbench::bench::Corridor;
 
 // The robot drives 0.5 m to and fro along the first leg (period 2000 steps = 10 s), so the
 // broad phase and the contact pairs change as in a run, but the input never drifts.
