@@ -16,6 +16,7 @@ cmake --build "$build_dir" -j"$jobs"
 built=$(date +%s)
 # detect_leaks: LeakSanitizer is part of ASan on Linux; halt_on_error so a report fails.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_string_checks=1}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "$@" || status=$?
