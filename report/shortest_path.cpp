@@ -462,7 +462,11 @@ bool ComputeShortestPath(const sim::Scenario& scenario, const ShortestPathConfig
   };
   const double h = config.cell_size;
   const double r = config.inflation_radius.value_or(scenario.robot.geometry.half_width());
-  const auto [lo, hi] = sim::WorldBounds(scenario);
+  // Named locals, not a structured binding: the lambdas below capture them, which clang
+  // before 16 (the fuzz build's clang-14) refuses for bindings.
+  const std::pair<Vec2, Vec2> bounds = sim::WorldBounds(scenario);
+  const Vec2 lo = bounds.first;
+  const Vec2 hi = bounds.second;
   if (!planners::IsFinite(lo) || !planners::IsFinite(hi) || !(lo.x() < hi.x()) ||
       !(lo.y() < hi.y())) {
     return fail("world bounds are empty or not finite");

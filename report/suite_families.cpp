@@ -117,7 +117,10 @@ bool Apply(const std::string& family, const std::vector<Binding>& bindings,
            const planners::ParamMap& overrides, std::string* error) {
   std::vector<std::string> names;
   for (const Binding& b : bindings) names.emplace_back(b.name);
-  for (const auto& [key, value] : overrides) {
+  for (const auto& entry : overrides) {
+    // Named, not a structured binding: the lambda captures it (clang-14, the fuzz build).
+    const std::string& key = entry.first;
+    const auto& value = entry.second;
     const auto it = std::find_if(bindings.begin(), bindings.end(),
                                  [&](const Binding& b) { return key == b.name; });
     if (it == bindings.end()) {
