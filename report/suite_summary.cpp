@@ -167,20 +167,6 @@ std::string Fmt(const json& v, const char* format) {
   return buf;
 }
 
-std::string HtmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 struct Column {
   const char* title;
   std::string (*cell)(const json& g);
@@ -242,17 +228,6 @@ std::string MarkdownTable(const std::vector<Column>& cols, const json& rows) {
   return out;
 }
 
-std::string HtmlTable(const std::vector<Column>& cols, const json& rows) {
-  std::string out = "<table>\n<tr>";
-  for (const Column& c : cols) out += "<th>" + HtmlEscape(c.title) + "</th>";
-  out += "</tr>\n";
-  for (const json& g : rows) {
-    out += "<tr>";
-    for (const Column& c : cols) out += "<td>" + HtmlEscape(c.cell(g)) + "</td>";
-    out += "</tr>\n";
-  }
-  return out + "</table>\n";
-}
 
 }  // namespace
 
@@ -386,35 +361,6 @@ std::string SummaryCsv(const json& summary) {
   return out;
 }
 
-std::string SuiteReportHtml(const json& summary, const std::vector<ReportPicture>& pictures) {
-  const std::string name = HtmlEscape(summary.value("suite", std::string()));
-  std::string out =
-      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>depbench "
-      "suite " + name + "</title>\n<style>\n"
-      "body{font-family:sans-serif;max-width:1400px;margin:2em auto;padding:0 1em;color:#222}\n"
-      "table{border-collapse:collapse;margin:1em 0;font-size:14px}\n"
-      "th,td{border:1px solid #bbb;padding:3px 8px;text-align:right}\n"
-      "th{background:#eee}td:first-child,td:nth-child(2){text-align:left}\n"
-      "img{max-width:100%;border:1px solid #ccc}\n</style>\n</head>\n<body>\n";
-  out += "<h1>Suite " + name + "</h1>\n<p>" + std::to_string(summary.value("runs", 0)) +
-         " runs. Success rate with its 95 % Wilson interval; time, path, efficiency and "
-         "clearance: median (IQR) over successful runs; SPL: mean over all runs. Files: "
-         "<a href=\"summary.json\">summary.json</a>, <a href=\"summary.md\">summary.md</a>, "
-         "<a href=\"summary.csv\">summary.csv</a>, run files under <code>runs/</code>.</p>\n";
-  out += "<h2>Per planner and scenario</h2>\n" + HtmlTable(ResultColumns(), summary["groups"]);
-  out += "<h2>Per planner, all scenarios</h2>\n" + HtmlTable(ResultColumns(), summary["overall"]);
-  out += "<h2>CPU</h2>\n<p>Timing depends on the machine; it is never compared by the gate.</p>\n" +
-         HtmlTable(CpuColumns(), summary["groups"]);
-  if (!pictures.empty()) {
-    out += "<h2>Trial 0 of each planner</h2>\n";
-    for (const ReportPicture& p : pictures) {
-      out += "<h3>" + HtmlEscape(p.scenario) + "</h3>\n<a href=\"" + HtmlEscape(p.file) +
-             "\"><img src=\"" + HtmlEscape(p.file) + "\" alt=\"" + HtmlEscape(p.scenario) +
-             "\"></a>\n";
-    }
-  }
-  return out + "</body>\n</html>\n";
-}
 
 bool WriteSummaryFiles(const std::string& dir, const json& summary, std::string* error) {
   const fs::path d(dir);

@@ -51,12 +51,11 @@ nlohmann::json WithoutTiming(const nlohmann::json& summary);
 std::string SummaryMarkdown(const nlohmann::json& summary);
 std::string SummaryCsv(const nlohmann::json& summary);
 
-/// A self-contained page: the result tables and the pictures (paths relative to DIR).
+/// A picture of one scenario for the suite page (report/html.h), path relative to DIR.
 struct ReportPicture {
   std::string scenario;
   std::string file;  // relative to DIR
 };
-std::string SuiteReportHtml(const nlohmann::json& summary, const std::vector<ReportPicture>& pictures);
 
 /// Writes summary.json, summary.md and summary.csv into `dir`, each atomically.
 bool WriteSummaryFiles(const std::string& dir, const nlohmann::json& summary, std::string* error);
