@@ -240,7 +240,13 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
 
   // Step 4, Eqs. (19)-(23): both points of every valid segment are candidates (Eq. (24)).
   const bool reach = config_.reach_margin >= 0.0;
-  if (reach) dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
+  dep::TurnLimits turns;
+  if (reach) {
+    dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
+    // Once per cycle: every candidate's turn is checked against the same two limits.
+    turns = dep::ComputeTurnLimits(returns_, scan.ranges, table_, lidar, in.pose, robot,
+                                   config_.reach_margin);
+  }
   for (const Segment& s : segments_) {
     if (!s.valid) continue;
     const dep::EvasionPair p = dep::EvasionPoints(s, scan.ranges, lidar, d_int);
@@ -258,7 +264,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
       const int edge = side > 0.0 ? s.left_edge : s.right_edge;
       Vec2 point;
       if (dep::ReachableEvasionPoint(returns_, scan.ranges, table_, lidar, in.pose, robot,
-                                     config_.reach_margin, edge, d_int, side,
+                                     config_.reach_margin, turns, edge, d_int, side,
                                      config_.reach_max_scale, &point)) {
         diagnostics_.candidates.push_back(
             dep::ScoreCandidate(point, in.pose, goal, config_, false));
@@ -267,7 +273,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     if (config_.gap_middle == 0.0 || s.gamma >= std::numbers::pi) continue;
     Vec2 middle;
     if (dep::ReachableGapMiddle(returns_, scan.ranges, table_, lidar, in.pose, robot,
-                                config_.reach_margin, s, &middle)) {
+                                config_.reach_margin, turns, s, &middle)) {
       diagnostics_.candidates.push_back(
           dep::ScoreCandidate(middle, in.pose, goal, config_, false));
     }
@@ -281,8 +287,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     const Vec2 d = last_target_ - in.pose.position();
     if (dep::PathClear(returns_, scan.ranges, table_, lidar, in.pose.position(), last_target_,
                        robot.half_width() + config_.reach_margin) &&
-        dep::TurnClear(returns_, scan.ranges, table_, lidar, in.pose, std::atan2(d.y(), d.x()),
-                       robot, config_.reach_margin)) {
+        turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta))) {
       const Vec2 keep = last_target_;
       return Emit(in, keep, keep == goal, "keep-turn", last_turn_threshold_);
     }

@@ -179,40 +179,80 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
   return true;
 }
 
-bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
-               const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
-               double heading, const RobotGeometry& robot, double margin) {
-  const double turn = WrapAngle(heading - robot_pose.theta);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / 0.05)));
+TurnLimits ComputeTurnLimits(std::span<const int> returns, std::span<const double> ranges,
+                             const BeamTable& table, const Pose2& lidar_pose,
+                             const Pose2& robot_pose, const RobotGeometry& robot, double margin) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  TurnLimits limits{kInf, kInf};
   const double front = robot.front + margin;
   const double rear = robot.rear + margin;
   const double half = robot.half_width() + margin;
   const double reach = std::hypot(std::max(front, rear), half);
+  const double cl = std::cos(lidar_pose.theta);
+  const double sl = std::sin(lidar_pose.theta);
+  const double ct = std::cos(robot_pose.theta);
+  const double st = std::sin(robot_pose.theta);
+  // Smallest turn >= 0 from body angle `from` to reach `to`, moving by `sign` (+1: the
+  // point's body angle grows, i.e. the body turns clockwise).
+  const auto travel = [](double from, double to, double sign) {
+    double t = sign * (to - from);
+    t = std::fmod(t, kTwoPi);
+    return t < 0.0 ? t + kTwoPi : t;
+  };
   for (const int i : returns) {
     if (i < 0 || i >= table.beam_count) continue;
     const std::size_t k = static_cast<std::size_t>(i);
-    const Vec2 q(lidar_pose.x + ranges[k] * std::cos(lidar_pose.theta) * table.cos[k] -
-                     ranges[k] * std::sin(lidar_pose.theta) * table.sin[k],
-                 lidar_pose.y + ranges[k] * std::sin(lidar_pose.theta) * table.cos[k] +
-                     ranges[k] * std::cos(lidar_pose.theta) * table.sin[k]);
-    const Vec2 rel = q - robot_pose.position();
-    if (rel.norm() > reach) continue;  // out of the swept disc: most returns stop here
-    for (int s = 0; s <= steps; ++s) {
-      const double psi = robot_pose.theta + turn * static_cast<double>(s) / steps;
-      const double c = std::cos(psi);
-      const double sn = std::sin(psi);
-      const double x = c * rel.x() + sn * rel.y();
-      const double y = -sn * rel.x() + c * rel.y();
-      if (x > -rear && x < front && std::abs(y) < half) return false;
+    const double qx = lidar_pose.x + ranges[k] * (cl * table.cos[k] - sl * table.sin[k]);
+    const double qy = lidar_pose.y + ranges[k] * (sl * table.cos[k] + cl * table.sin[k]);
+    const double rx = qx - robot_pose.x;
+    const double ry = qy - robot_pose.y;
+    // The return in the body frame at the start heading.
+    const double px = ct * rx + st * ry;
+    const double py = -st * rx + ct * ry;
+    const double rho = std::hypot(px, py);
+    if (rho >= reach) continue;  // out of the swept disc: most returns stop here
+    if (px > -rear && px < front && std::abs(py) < half) return TurnLimits{-1.0, -1.0};
+    // On the circle of radius rho, body angle u = |psi| lies inside the body when
+    // |sin u| < half / rho, cos u < front / rho and cos u > -rear / rho: each bound is an
+    // interval in u in [0, pi], so the inside set is at most two u-intervals, (lo1, hi1)
+    // by the front half and (lo2, hi2) by the rear half, mirrored to negative psi.
+    const double a = half >= rho ? std::numbers::pi / 2.0 : std::asin(half / rho);
+    const double b = front >= rho ? 0.0 : std::acos(front / rho);
+    const double c = rear >= rho ? std::numbers::pi : std::acos(-rear / rho);
+    const double spans[2][2] = {{b, std::min(a, c)},
+                                {std::max(std::numbers::pi - a, b), c}};
+    const double phi = std::atan2(py, px);
+    for (const auto& span : spans) {
+      if (!(span[0] < span[1])) continue;
+      for (const double mirror : {+1.0, -1.0}) {
+        const double lo = mirror > 0.0 ? span[0] : -span[1];
+        const double hi = mirror > 0.0 ? span[1] : -span[0];
+        // Turning the body CCW by t moves the point's body angle to phi - t: it enters the
+        // interval at hi. Turning CW it moves to phi + t and enters at lo.
+        limits.ccw = std::min(limits.ccw, travel(phi, hi, -1.0));
+        limits.cw = std::min(limits.cw, travel(phi, lo, +1.0));
+      }
     }
   }
-  return true;
+  return limits;
+}
+
+bool TurnLimits::Allows(double turn) const {
+  return turn >= 0.0 ? turn < ccw : -turn < cw;
+}
+
+bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
+               double heading, const RobotGeometry& robot, double margin) {
+  return ComputeTurnLimits(returns, ranges, table, lidar_pose, robot_pose, robot, margin)
+      .Allows(WrapAngle(heading - robot_pose.theta));
 }
 
 bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
                            const BeamTable& table, const Pose2& lidar_pose,
                            const Pose2& robot_pose, const RobotGeometry& robot, double margin,
-                           int edge, double d_int, double side, double max_scale, Vec2* point) {
+                           const TurnLimits& turns, int edge, double d_int, double side,
+                           double max_scale, Vec2* point) {
   const int n = static_cast<int>(ranges.size());
   const double angle = BeamAngle(edge, n);
   const double range = ranges[static_cast<std::size_t>(edge)];
@@ -221,9 +261,9 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
     const Vec2 p = EvasionPoint(lidar_pose, angle, range, scale * d_int, side);
     const Vec2 d = p - robot_pose.position();
     const double heading = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : robot_pose.theta;
-    if (PathClear(returns, ranges, table, lidar_pose, robot_pose.position(), p,
-                  robot.half_width() + margin) &&
-        TurnClear(returns, ranges, table, lidar_pose, robot_pose, heading, robot, margin)) {
+    if (turns.Allows(WrapAngle(heading - robot_pose.theta)) &&
+        PathClear(returns, ranges, table, lidar_pose, robot_pose.position(), p,
+                  robot.half_width() + margin)) {
       *point = p;
       return true;
     }
@@ -234,7 +274,7 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
 bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
                         const BeamTable& table, const Pose2& lidar_pose,
                         const Pose2& robot_pose, const RobotGeometry& robot, double margin,
-                        const Segment& segment, Vec2* point) {
+                        const TurnLimits& turns, const Segment& segment, Vec2* point) {
   const int n = static_cast<int>(ranges.size());
   const auto edge_point = [&](int i) {
     const double a = lidar_pose.theta + BeamAngle(i, n);
@@ -265,9 +305,8 @@ bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ra
     if (k < kBack && ((p - axle).norm() < min_away || (axle - p).dot(normal) < -0.125)) continue;
     const Vec2 d = p - axle;
     if (!(d.norm() > 1e-9)) return false;
-    if (PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin) &&
-        TurnClear(returns, ranges, table, lidar_pose, robot_pose, std::atan2(d.y(), d.x()),
-                  robot, margin)) {
+    if (turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - robot_pose.theta)) &&
+        PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin)) {
       *point = p;
       return true;
     }

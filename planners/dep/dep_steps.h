@@ -122,23 +122,39 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
                const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
                const Vec2& point, double half_width);
 
+/// How far the body (inflated by `margin` on every side) can turn on the spot about the
+/// axle from its pose before it touches a point of `returns`, radians, each way. Exact for
+/// point returns (the circle each point sweeps against the rectangle), not sampled.
+struct TurnLimits {
+  double ccw = 0.0;  // largest clear counter-clockwise turn; -1 when a return is inside now
+  double cw = 0.0;   // same, clockwise (a positive number)
+  /// True when a turn of `turn` radians (CCW positive, |turn| <= pi) stays clear.
+  bool Allows(double turn) const;
+};
+
+/// Ours: TurnLimits of the body at `robot_pose` against `returns`.
+TurnLimits ComputeTurnLimits(std::span<const int> returns, std::span<const double> ranges,
+                             const BeamTable& table, const Pose2& lidar_pose,
+                             const Pose2& robot_pose, const RobotGeometry& robot, double margin);
+
 /// Ours: true when the body (inflated by `margin` on every side) turning on the spot about
 /// the axle from robot_pose.theta to `heading` (the shorter way) touches no point of
-/// `returns`. Checked at steps of at most 0.05 rad (at the 0.76 m corner radius of the default
-/// body a step moves the corner 0.04 m, below the 0.1 m default margin).
+/// `returns` (ComputeTurnLimits(...).Allows(heading - theta)).
 bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
                const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
                double heading, const RobotGeometry& robot, double margin);
 
 /// Ours: the evasion point of beam `edge` (Eq. (19)-(22), `side` as in EvasionPoint) moved
 /// outward until it is reachable: PathClear from the axle with half-width body half-width +
-/// `margin`, and TurnClear to the line's heading with `margin`. d_int scaled by 1, 1.25, 1.5, ...
+/// `margin`, and `turns` (ComputeTurnLimits with `margin`) allowing the turn to the line's
+/// heading. d_int scaled by 1, 1.25, 1.5, ...
 /// up to `max_scale` (always tried once more at max_scale exactly). Writes the first clear
 /// point and returns true; false (and `point` untouched) when none is clear.
 bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
                            const BeamTable& table, const Pose2& lidar_pose,
                            const Pose2& robot_pose, const RobotGeometry& robot, double margin,
-                           int edge, double d_int, double side, double max_scale, Vec2* point);
+                           const TurnLimits& turns, int edge, double d_int, double side,
+                           double max_scale, Vec2* point);
 
 /// Ours: the middle of `segment`'s chord (between the returns of its two edges, Eq. (16)),
 /// or the point 0.75 or 0.5 of the way to it from the axle, whichever is first reachable as in
@@ -146,7 +162,7 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
 bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
                         const BeamTable& table, const Pose2& lidar_pose,
                         const Pose2& robot_pose, const RobotGeometry& robot, double margin,
-                        const Segment& segment, Vec2* point);
+                        const TurnLimits& turns, const Segment& segment, Vec2* point);
 
 struct Visibility {
   bool closer = false;         // (a) d(LiDAR, P_g) < min d_i over collision beams

@@ -246,11 +246,46 @@ TEST(DepPlanner, GoalVisibleByFreeCorridorAlone) {
 }
 
 TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
-  // LiDAR frame: side walls y = +-0.9 for x in [-3, 1], closed end x = 1. Within d_max the
-  // walls are seen from -153 to 153 deg (0.9 / sin 153 = 1.982420 <= 2, 154 deg: 2.053):
-  // one obstacle straddling beam 0, one segment 153 -> 207 deg, gamma 54 deg, chord
-  // 2 * 1.982420 * sin 27 = 1.8 >= 1.5: valid, behind. Goal (5, 0) beyond the closed end.
-  // P_L = (1.982420 cos153 - 0.75 sin153 + 0.35, 0.9 + 0.75 cos153) = (-1.756842, 0.231745).
+  // LiDAR frame: side walls y = +-0.95 for x in [-3, 1], closed end x = 1. Within d_max the
+  // walls are seen from -151 to 151 deg (0.95 / sin 151 = 1.959532 <= 2, 152 deg: 2.0236):
+  // one obstacle straddling beam 0, one segment 151 -> 209 deg, gamma 58 deg, chord
+  // 2 * 1.959532 * sin 29 = 1.9 >= 1.5: valid, behind. Goal (5, 0) beyond the closed end.
+  // P_L = (1.959532 cos151 - 0.75 sin151 + 0.35, 0.95 + 0.75 cos151) = (-1.727453, 0.294035).
+  Rig rig;
+  for (int i = 0; i < 360; ++i) {
+    const double a = Deg(i);
+    double best = std::numeric_limits<double>::infinity();
+    if (std::cos(a) > 1e-12 && std::abs(std::tan(a)) <= 0.95) best = 1.0 / std::cos(a);
+    if (std::abs(std::sin(a)) > 1e-12) {
+      const double t = 0.95 / std::abs(std::sin(a));
+      const double x = t * std::cos(a);
+      if (x >= -3.0 && x <= 1.0) best = std::min(best, t);
+    }
+    if (std::isfinite(best)) rig.scan.ranges[static_cast<std::size_t>(i)] = best;
+  }
+  const PlannerOutput out = rig.Plan();
+  EXPECT_FALSE(rig.diag().goal_visible);
+  ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
+  EXPECT_NEAR(rig.diag().evasion_left[0].x(), -1.7274525826926048, 1e-9);
+  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 0.2940352196454532, 1e-9);
+  // Turning 180 deg about the axle, the inflated corner (hypot(0.65 + 0.1, 0.4 + 0.1) =
+  // 0.901 m) stays inside the walls 0.95 m off, so P_L, P_R and the chord's middle
+  // (1.959532 cos151 + 0.35, 0) = (-1.363845, 0) are all candidates. Costs (Eq. (25)):
+  // middle (1.363845 + 6.363845) / 4 + 0.5 * 1 = 2.431923; P_L (1.752300 + 6.733880) / 4
+  // + 0.5 * 170.34 / 180 = 2.594710 (P_R the same by symmetry): the middle, straight behind.
+  ASSERT_EQ(rig.diag().candidates.size(), 3u);
+  EXPECT_NEAR(rig.diag().candidates[2].cost, 2.431922683753926, 1e-9);
+  EXPECT_NEAR(rig.diag().candidates[0].cost, 2.594710254057769, 1e-9);
+  EXPECT_NEAR(out.target.x(), -1.3638453675078521, 1e-9);
+  EXPECT_NEAR(out.target.y(), 0.0, 1e-9);
+  EXPECT_EQ(out.motion, Motion::kRotateInPlace);  // 180 deg off the heading
+  EXPECT_EQ(rig.mode(), "evasion");
+}
+
+// The same U 0.9 m wide each side: the inflated corner (0.901 m) would graze the walls by
+// 1 mm at the quarter turn, so no turn toward the way out is reachable with the default
+// margin. The fallback then checks the turn with the bare body (corner 0.763 m): clear.
+TEST(DepPlanner, InsideANarrowUTheTurnIsCheckedExactly) {
   Rig rig;
   for (int i = 0; i < 360; ++i) {
     const double a = Deg(i);
@@ -264,17 +299,9 @@ TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
     if (std::isfinite(best)) rig.scan.ranges[static_cast<std::size_t>(i)] = best;
   }
   const PlannerOutput out = rig.Plan();
-  EXPECT_FALSE(rig.diag().goal_visible);
-  ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
-  EXPECT_NEAR(rig.diag().evasion_left[0].x(), -1.7568423297592952, 1e-9);
-  EXPECT_NEAR(rig.diag().evasion_left[0].y(), 0.23174510685872457, 1e-9);
-  // gap_middle: the chord's middle (-1.416348, 0) lies straight behind; turning 180 deg
-  // about the axle, the inflated corner (hypot(0.65 + 0.1, 0.4 + 0.1) = 0.901 m) reaches the
-  // walls 0.9 m off: not reachable, no candidate; P_L remains.
-  ASSERT_EQ(rig.diag().candidates.size(), 2u);
-  EXPECT_NEAR(out.target.x(), -1.7568423297592952, 1e-9);
-  EXPECT_EQ(out.motion, Motion::kRotateInPlace);  // 172.5 deg off the heading
-  EXPECT_EQ(rig.mode(), "evasion");
+  EXPECT_TRUE(rig.diag().candidates.empty());
+  EXPECT_EQ(rig.mode(), "turn-widest");
+  EXPECT_EQ(out.motion, Motion::kRotateInPlace);
 }
 
 TEST(DepPlanner, NoCandidateTurnsTowardTheWidestOpening) {

@@ -436,5 +436,32 @@ TEST(DepReach, TurnClearSweepsTheBodyAboutTheAxle) {
   EXPECT_FALSE(dep::TurnClear(returns, s.ranges, table, lidar, pose, 0.0, robot, 0.2));
 }
 
+// Same return, (0.35, -0.55) from the axle: rho = 0.6519, body angle phi = atan2(-0.55, 0.35)
+// = -1.00407. On that circle the front part of the body covers |psi| in (acos(0.65 / rho),
+// asin(0.4 / rho)) = (0.07677, 0.66058). Turning clockwise moves the point's body angle up
+// from phi; it enters at psi = -0.66058 after -0.66058 + 1.00407 = 0.34349 rad. Turning CCW
+// it must go round through -pi to +0.66058: 2 pi - 1.66465 = 4.61854 > pi, never.
+TEST(DepReach, TurnLimitsAreTheExactSweptAngles) {
+  Scan s = EmptyScan(360);
+  s.ranges[static_cast<std::size_t>(Beam(-90))] = 0.55;
+  dep::BeamTable table;
+  table.Build(360);
+  const std::vector<int> returns{Beam(-90)};
+  const RobotGeometry robot;
+  const Pose2 lidar{0.35, 0.0, 0.0};
+  const dep::TurnLimits t =
+      dep::ComputeTurnLimits(returns, s.ranges, table, lidar, Pose2{0, 0, 0}, robot, 0.0);
+  EXPECT_NEAR(t.cw, 0.34349, 1e-4);
+  EXPECT_NEAR(t.ccw, 4.61854, 1e-4);
+  EXPECT_TRUE(t.Allows(-0.343));
+  EXPECT_FALSE(t.Allows(-0.344));
+  EXPECT_TRUE(t.Allows(3.14159));
+  // Margin 0.1: half 0.5, front 0.75 >= rho, so the front covers |psi| < asin(0.5 / rho)
+  // = 0.87410 and the clockwise limit is -0.87410 + 1.00407 = 0.12997.
+  const dep::TurnLimits m =
+      dep::ComputeTurnLimits(returns, s.ranges, table, lidar, Pose2{0, 0, 0}, robot, 0.1);
+  EXPECT_NEAR(m.cw, 0.12997, 1e-4);
+}
+
 }  // namespace
 }  // namespace depbench::planners
