@@ -48,6 +48,7 @@ struct Candidate {
   double j_angle = 0.0;       // Eq. (27), dimensionless, in [0, 1]
   double cost = 0.0;          // Eq. (25)
   bool is_goal = false;
+  double j_visit = 0.0;       // DEP's trail term (ours, docs/dep.md), in [0, 1]; in cost
 };
 
 /// What one planning cycle saw and chose, for plots and debugging. Planners reuse the

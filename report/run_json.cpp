@@ -98,7 +98,7 @@ json CyclesToJson(const sim::RunRecord& record) {
     for (const Vec2& p : d.evasion_right) right.push_back(Point(p));
     for (const planners::Candidate& k : d.candidates) {
       cands.push_back({{"point", Point(k.point)}, {"j_dist", k.j_dist}, {"j_angle", k.j_angle},
-                       {"cost", k.cost}, {"is_goal", k.is_goal}});
+                       {"cost", k.cost}, {"is_goal", k.is_goal}, {"j_visit", k.j_visit}});
     }
     j["evasion_left"] = std::move(left);
     j["evasion_right"] = std::move(right);
@@ -220,7 +220,8 @@ bool ReadRunDirectory(const std::string& run_json_path, sim::Scenario* scenario,
         for (const json& k : j.at("candidates")) {
           c.diagnostics.candidates.push_back({PointFrom(k.at("point")), k.at("j_dist").get<double>(),
                                               k.at("j_angle").get<double>(), k.at("cost").get<double>(),
-                                              k.at("is_goal").get<bool>()});
+                                              k.at("is_goal").get<bool>(),
+                                              k.value("j_visit", 0.0)});
         }
         c.wall_us = j.value("wall_us", 0.0);
         c.cpu_us = j.value("cpu_us", 0.0);

@@ -47,6 +47,16 @@ bool DepConfig::Validate(std::string* error) const {
     return Fail(error, "reach_max_scale", "a factor in [1, 10]", reach_max_scale);
   if (gap_middle != 0.0 && gap_middle != 1.0)
     return Fail(error, "gap_middle", "0 (off) or 1 (on)", gap_middle);
+  if (goal_line_of_sight != 0.0 && goal_line_of_sight != 1.0)
+    return Fail(error, "goal_line_of_sight", "0 (paper) or 1 (every return)", goal_line_of_sight);
+  if (!std::isfinite(commit_radius) || commit_radius < 0.0)
+    return Fail(error, "commit_radius", "a finite distance >= 0 m", commit_radius);
+  if (!std::isfinite(commit_bonus) || commit_bonus < 0.0)
+    return Fail(error, "commit_bonus", "a finite cost >= 0 (0: no commitment)", commit_bonus);
+  if (!std::isfinite(visit_weight) || visit_weight < 0.0)
+    return Fail(error, "visit_weight", "a finite weight >= 0 (0: no trail memory)", visit_weight);
+  if (!std::isfinite(visit_radius) || visit_radius <= 0.0 || visit_radius > 10.0)
+    return Fail(error, "visit_radius", "a distance in (0, 10] m", visit_radius);
   return true;
 }
 
@@ -71,6 +81,17 @@ std::vector<ParamBinding> DepParamBindings(DepConfig* c) {
       {"gap_middle", &c->gap_middle,
        "1: the middle of each valid gap under pi is a candidate too (needs reach_margin >= 0); "
        "0: off"},
+      {"goal_line_of_sight", &c->goal_line_of_sight,
+       "1: the goal's corridor (Sec. 3.5 b) is tested against every return; 0: only against "
+       "collision points within d_max (the paper)"},
+      {"commit_radius", &c->commit_radius,
+       "the last evasion target stays a candidate until the axle is this close, m; 0.3"},
+      {"commit_bonus", &c->commit_bonus,
+       "cost discount of the last evasion target (commitment); 0.1 (0: off, the paper)"},
+      {"visit_weight", &c->visit_weight,
+       "weight of J_visit, 1 for evasion points within visit_radius of the trail; 1 (0: off, "
+       "the paper)"},
+      {"visit_radius", &c->visit_radius, "trail disc radius for J_visit, m; 1.5 (C_min)"},
   };
 }
 
@@ -111,6 +132,11 @@ class DepPlanner final : public Planner {
     last_target_ = Vec2::Zero();
     last_turn_threshold_ = 0.0;
     rotating_ = false;
+    last_is_goal_ = false;
+    trail_.clear();
+    trail_next_ = 0;
+    path_length_ = 0.0;
+    has_last_position_ = false;
     diagnostics_.Clear();
     Reserve();
   }
@@ -129,6 +155,28 @@ class DepPlanner final : public Planner {
     diagnostics_.evasion_left.reserve(64);
     diagnostics_.evasion_right.reserve(64);
     diagnostics_.candidates.reserve(129);
+    trail_.reserve(kTrailCapacity);
+    near_trail_.reserve(kTrailCapacity);
+  }
+
+  // Ours (docs/dep.md, "Trail memory"): where the axle has been, in the odometry frame, with
+  // the path length at which each point was recorded. A ring: past kTrailCapacity points
+  // (about 1 km at the default spacing) the oldest are forgotten.
+  struct TrailPoint {
+    Vec2 position;
+    double path_length;
+  };
+  static constexpr std::size_t kTrailCapacity = 4096;
+  void RecordTrail(const Vec2& position);
+  // J_visit of `point`: 1 within visit_radius of a trail point that counts, else 0.
+  double VisitCost(const Vec2& point) const;
+  // Adds the trail term to a scored evasion point.
+  Candidate WithVisit(Candidate c) const {
+    if (config_.visit_weight > 0.0 && !c.is_goal) {
+      c.j_visit = VisitCost(c.point);
+      c.cost += config_.visit_weight * c.j_visit;
+    }
+    return c;
   }
 
   // Sets target, bearing, motion and remembers the target for "keep-last". Turning on the
@@ -161,8 +209,42 @@ class DepPlanner final : public Planner {
   Vec2 last_target_ = Vec2::Zero();
   double last_turn_threshold_ = 0.0;  // so a kept opening is still entered aligned
   bool rotating_ = false;             // turning on the spot until within align_angle
+  bool last_is_goal_ = false;
+  std::vector<TrailPoint> trail_;
+  std::size_t trail_next_ = 0;  // ring position once trail_ is full
+  Vec2 last_recorded_ = Vec2::Zero();
+  std::vector<TrailPoint> near_trail_;  // this cycle's counting trail points near the robot
+  double path_length_ = 0.0;    // travelled by the axle since Reset, metres
+  Vec2 last_position_ = Vec2::Zero();
+  bool has_last_position_ = false;
   PlanDiagnostics diagnostics_;
 };
+
+void DepPlanner::RecordTrail(const Vec2& position) {
+  if (has_last_position_) path_length_ += (position - last_position_).norm();
+  last_position_ = position;
+  has_last_position_ = true;
+  if (!trail_.empty() &&
+      (position - last_recorded_).norm() < config_.visit_radius / 3.0) {
+    return;
+  }
+  last_recorded_ = position;
+  const TrailPoint p{position, path_length_};
+  if (trail_.size() < kTrailCapacity) {
+    trail_.push_back(p);
+  } else {
+    trail_[trail_next_] = p;
+    trail_next_ = (trail_next_ + 1) % kTrailCapacity;
+  }
+}
+
+double DepPlanner::VisitCost(const Vec2& point) const {
+  const double r2 = config_.visit_radius * config_.visit_radius;
+  for (const TrailPoint& q : near_trail_) {
+    if ((point - q.position).squaredNorm() < r2) return 1.0;
+  }
+  return 0.0;
+}
 
 PlannerOutput DepPlanner::Emit(const PlannerInput& in, const Vec2& target, bool is_goal,
                                const char* mode, double turn_threshold) {
@@ -177,6 +259,7 @@ PlannerOutput DepPlanner::Emit(const PlannerInput& in, const Vec2& target, bool 
   out.motion = rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
   diagnostics_.chosen_direction = bearing;
   diagnostics_.mode = mode;
+  last_is_goal_ = is_goal;
   has_last_target_ = true;
   last_target_ = target;
   last_turn_threshold_ = turn_threshold;
@@ -198,6 +281,21 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     return out;
   }
   const double rotate = config_.rotate_in_place_angle;
+  if (config_.visit_weight > 0.0) {
+    RecordTrail(in.pose.position());
+    // Only trail points that count (travelled past) and could be near a candidate: every
+    // candidate lies within reach_max_scale * (d_max + d_int) of the LiDAR.
+    near_trail_.clear();
+    const double reach = std::max(1.0, config_.reach_max_scale) *
+                             (config_.d_max + DepLateralOffset(config_, robot)) +
+                         robot.lidar_mount.position().norm() + config_.visit_radius;
+    for (const TrailPoint& q : trail_) {
+      if (path_length_ - q.path_length >= config_.visit_radius &&
+          (q.position - in.pose.position()).squaredNorm() <= reach * reach) {
+        near_trail_.push_back(q);
+      }
+    }
+  }
 
   // The goal when reached: keep it so the controller can turn to the goal heading.
   if ((goal - in.pose.position()).norm() <= config_.goal_reached_radius) {
@@ -231,18 +329,21 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   dep::ValidateSegments(obstacles_, scan.ranges, c_min, &segments_);
 
   // Step 5 before 4 only so the goal is the first candidate and wins ties.
-  const dep::Visibility vis = dep::CheckGoalVisible(collision_, scan.ranges, table_, min_range,
-                                                    lidar, goal, d_int);
+  const bool reach = config_.reach_margin >= 0.0;
+  const bool sight = config_.goal_line_of_sight == 1.0;
+  if (reach || sight) {
+    dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
+  }
+  const dep::Visibility vis = dep::CheckGoalVisible(sight ? returns_ : collision_, scan.ranges,
+                                                    table_, min_range, lidar, goal, d_int);
   diagnostics_.goal_visible = vis.visible();
   if (vis.visible()) {
     diagnostics_.candidates.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));
   }
 
   // Step 4, Eqs. (19)-(23): both points of every valid segment are candidates (Eq. (24)).
-  const bool reach = config_.reach_margin >= 0.0;
   dep::TurnLimits turns;
   if (reach) {
-    dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
     // Once per cycle: every candidate's turn is checked against the same two limits.
     turns = dep::ComputeTurnLimits(returns_, scan.ranges, table_, lidar, in.pose, robot,
                                    config_.reach_margin);
@@ -254,9 +355,9 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     diagnostics_.evasion_right.push_back(p.right);
     if (!reach) {
       diagnostics_.candidates.push_back(
-          dep::ScoreCandidate(p.left, in.pose, goal, config_, false));
+          WithVisit(dep::ScoreCandidate(p.left, in.pose, goal, config_, false)));
       diagnostics_.candidates.push_back(
-          dep::ScoreCandidate(p.right, in.pose, goal, config_, false));
+          WithVisit(dep::ScoreCandidate(p.right, in.pose, goal, config_, false)));
       continue;
     }
     // Ours: only points the axle can drive to in a straight line (docs/dep.md).
@@ -267,7 +368,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
                                      config_.reach_margin, turns, edge, d_int, side,
                                      config_.reach_max_scale, &point)) {
         diagnostics_.candidates.push_back(
-            dep::ScoreCandidate(point, in.pose, goal, config_, false));
+            WithVisit(dep::ScoreCandidate(point, in.pose, goal, config_, false)));
       }
     }
     if (config_.gap_middle == 0.0 || s.gamma >= std::numbers::pi) continue;
@@ -275,7 +376,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     if (dep::ReachableGapMiddle(returns_, scan.ranges, table_, lidar, in.pose, robot,
                                 config_.reach_margin, turns, s, &middle)) {
       diagnostics_.candidates.push_back(
-          dep::ScoreCandidate(middle, in.pose, goal, config_, false));
+          WithVisit(dep::ScoreCandidate(middle, in.pose, goal, config_, false)));
     }
   }
 
@@ -293,11 +394,38 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     }
   }
 
+  // Ours (docs/dep.md, "Commitment"): the last evasion target stays a candidate, at a
+  // discount of commit_bonus, until the axle is within commit_radius of it. A global point
+  // need not vanish when the wall that made it leaves d_max (the closed end of a U beyond
+  // d_max makes evasion points that disappear once the robot faces them). It must still be
+  // reachable with the body fitting at it (ArrivalEnd); else the same point pulled 3/4 or
+  // 1/2 of the way toward the axle, as far in as the body fits.
+  int kept = -1;
+  if (reach && config_.commit_bonus > 0.0 && has_last_target_ && !last_is_goal_) {
+    const Vec2 axle = in.pose.position();
+    for (const double f : {1.0, 0.75, 0.5}) {
+      const Vec2 p = axle + f * (last_target_ - axle);
+      const Vec2 d = p - axle;
+      if (d.norm() <= config_.commit_radius) break;
+      if (turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)) &&
+          dep::PathClear(returns_, scan.ranges, table_, lidar, axle,
+                         dep::ArrivalEnd(axle, p, robot, config_.reach_margin),
+                         robot.half_width() + config_.reach_margin)) {
+        Candidate c = WithVisit(dep::ScoreCandidate(p, in.pose, goal, config_, false));
+        c.cost -= config_.commit_bonus;
+        kept = static_cast<int>(diagnostics_.candidates.size());
+        diagnostics_.candidates.push_back(c);
+        break;
+      }
+    }
+  }
+
   // Step 6, Eq. (28).
   const int best = dep::SelectMinCost(diagnostics_.candidates);
   if (best >= 0) {
     const Candidate& c = diagnostics_.candidates[static_cast<std::size_t>(best)];
-    return Emit(in, c.point, c.is_goal, c.is_goal ? "goal" : "evasion", rotate);
+    return Emit(in, c.point, c.is_goal,
+                c.is_goal ? "goal" : (best == kept ? "keep-target" : "evasion"), rotate);
   }
 
   // No candidate. Keep the last target while the way to it is still clear and it is not

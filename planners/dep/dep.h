@@ -62,6 +62,33 @@ struct DepConfig {
   /// fail the test while the gap itself is passable; the middle keeps C_min / 2 >= d_int from
   /// both edges, and without it the cheapest survivor could lie behind the robot.
   double gap_middle = 1.0;
+  /// Ours (docs/dep.md, "Line of sight"): 1 tests the corridor of Sec. 3.5 (b) against every
+  /// LiDAR return short of the goal, 0 only against the collision points within d_max (the
+  /// paper). With 0 a wall 2-12 m away between robot and goal does not hide the goal, and
+  /// from inside a U whose closed end lies just beyond d_max the goal looks visible.
+  double goal_line_of_sight = 1.0;
+  /// Ours (docs/dep.md, "Commitment"): the last evasion target stays a candidate, its cost
+  /// lowered by commit_bonus, while the body can still reach and fit at it (or 3/4, 1/2 of
+  /// the way) and the axle is more than commit_radius (metres) from it. 0.1 = 0.4 m of route
+  /// (2 d_max * 0.1): enough that near-equal points do not take turns cycle by cycle, small
+  /// beside the cost of a real detour. 0 switches it off (the paper: a new choice per scan).
+  double commit_bonus = 0.1;
+  /// 0.3 m: twice the controller's goal tolerance; closer, the PD circles a point it
+  /// overshoots.
+  double commit_radius = 0.3;
+  /// Ours (docs/dep.md, "Trail memory"): weight of J_visit, a third cost term in [0, 1] that
+  /// is 1 for an evasion point within visit_radius of where the axle has already been (the
+  /// goal never pays it). 0 switches it off (the paper: DEP is memoryless). 1: a revisit costs
+  /// as much as 2 d_max = 4 m of extra route, so DEP only goes back where it was when nothing
+  /// new is left, which is how it leaves a U once the U is explored.
+  double visit_weight = 1.0;
+  /// Radius of the trail's disc, metres; points are recorded every visit_radius / 3 of travel
+  /// and count once the axle has travelled visit_radius beyond them (else every candidate
+  /// near the robot would pay). 1.5 = C_min, the narrowest gap DEP passes: a point closer than
+  /// that to where the axle has been is not new ground. Measured: 0.75 (d_int) and 1.2 leave
+  /// u_shape and paper_4_1_course stuck (the evasion points deep inside the U stay 1.1-1.2 m
+  /// from the start and keep drawing the robot back); 1.5 gets out of both.
+  double visit_radius = 1.5;
 
   /// False with a message naming the field and what is allowed when a value is out of range.
   bool Validate(std::string* error) const;

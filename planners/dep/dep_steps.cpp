@@ -241,6 +241,14 @@ bool TurnLimits::Allows(double turn) const {
   return turn >= 0.0 ? turn < ccw : -turn < cw;
 }
 
+Vec2 ArrivalEnd(const Vec2& axle, const Vec2& point, const RobotGeometry& robot,
+                double margin) {
+  const Vec2 d = point - axle;
+  const double length = d.norm();
+  if (!(length > 1e-9)) return point;
+  return point + ((robot.front + margin) / length) * d;
+}
+
 bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
                const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
                double heading, const RobotGeometry& robot, double margin) {
@@ -256,14 +264,14 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
   const int n = static_cast<int>(ranges.size());
   const double angle = BeamAngle(edge, n);
   const double range = ranges[static_cast<std::size_t>(edge)];
+  const Vec2 axle = robot_pose.position();
   for (int step = 0;; ++step) {
     const double scale = std::min(1.0 + 0.25 * step, max_scale);
     const Vec2 p = EvasionPoint(lidar_pose, angle, range, scale * d_int, side);
-    const Vec2 d = p - robot_pose.position();
+    const Vec2 d = p - axle;
     const double heading = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : robot_pose.theta;
     if (turns.Allows(WrapAngle(heading - robot_pose.theta)) &&
-        PathClear(returns, ranges, table, lidar_pose, robot_pose.position(), p,
-                  robot.half_width() + margin)) {
+        PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin)) {
       *point = p;
       return true;
     }

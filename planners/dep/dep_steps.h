@@ -122,6 +122,11 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
                const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
                const Vec2& point, double half_width);
 
+/// Ours: the end of the rectangle PathClear must find empty for the body to arrive at
+/// `point` from `axle` along the straight line: `point` moved on by the front overhang +
+/// `margin`, so the inflated front fits at the point too, not only the axle.
+Vec2 ArrivalEnd(const Vec2& axle, const Vec2& point, const RobotGeometry& robot, double margin);
+
 /// How far the body (inflated by `margin` on every side) can turn on the spot about the
 /// axle from its pose before it touches a point of `returns`, radians, each way. Exact for
 /// point returns (the circle each point sweeps against the rectangle), not sampled.

@@ -34,10 +34,10 @@ sim::Scenario Load(const std::string& name) {
 // "stuck" there, without touching anything): docs/results.md records this, and issue 3 stays
 // open. These expectations only ever grow: a planner that loses one has regressed.
 bool MustSucceed(const std::string& planner, const std::string& scenario) {
-  if (planner == "dep") {
-    return scenario == "open_field" || scenario == "single_obstacle" ||
-           scenario == "l_corridor" || scenario == "paper_4_2_corridor";
-  }
+  // dep, with its reachability test, line of sight, commitment and trail memory
+  // (docs/dep.md), reaches the goal on every bundled scenario with the default seed
+  // (issue 3); docs/results.md has the rates over 20 seeds.
+  if (planner == "dep") return true;
   if (planner == "vph") return scenario == "single_obstacle" || scenario == "open_field";  // issue 4
   if (planner == "direct") return scenario == "open_field";           // issue 2
   return false;

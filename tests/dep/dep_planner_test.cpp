@@ -341,6 +341,8 @@ TEST(DepPlanner, NoCandidateDrivesIntoTheOpeningOnceAligned) {
 
 TEST(DepPlanner, NoCandidateKeepsTheLastTargetWhileItIsFreeThenTurnsEnclosed) {
   Rig rig;
+  // Without commitment, which would offer P_L pulled halfway in as a candidate (DepCommit).
+  ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", 0.0}}, nullptr));
   WallAhead(&rig);
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Vec2 first = rig.Plan().target;  // P_L = (0.819670, 1.530330), as above
@@ -394,13 +396,98 @@ TEST(DepPlanner, TurningOnTheSpotLastsUntilAligned) {
   EXPECT_EQ(bearing_goal(3.0), Motion::kTrack);  // pi: the paper's pure PD
 }
 
+// ---- Line of sight, trail memory, commitment (ours, docs/dep.md) ----
+
+// A post at 1 m on the left (beams 80..90) puts collision points within d_max; a wall at
+// x = 3 in the LiDAR frame (beams -20..20, ranges 3 / cos a up to 3.19 m) lies beyond d_max.
+// Goal (5, 0): 4.65 m from the LiDAR, farther than the post, so condition (a) fails. The
+// post is 1 m to the side, outside the 0.75 m corridor: with collision points only (the
+// paper) the goal is visible; the wall's returns at y = 0 lie inside the corridor before
+// the goal (along 3 < 4.65), so with every return it is hidden.
+TEST(DepSight, AWallBeyondDmaxHidesTheGoal) {
+  for (const double sight : {1.0, 0.0}) {
+    Rig rig;
+    ASSERT_TRUE(rig.planner->Configure({{"goal_line_of_sight", sight}}, nullptr));
+    SetArc(&rig.scan, 80, 90, 1.0);
+    SetWallX(&rig.scan, 3.0, -20, 20);
+    rig.Plan();
+    EXPECT_EQ(rig.diag().goal_visible, sight == 0.0) << "goal_line_of_sight " << sight;
+  }
+}
+
+// Three goal-mode cycles at x = 0, 1, 2, 3 m (empty scans) record the trail (0,0), (1,0),
+// (2,0), (3,0) (spacing visit_radius / 3 = 0.667 m). At x = 3, heading pi, a wall 1 m ahead
+// of the LiDAR gives P_L, P_R = (2.65 - 0.469670, -+1.530330) = (2.180330, -+1.530330).
+// With visit_radius 2, trail points count once 2 m lie behind them: (0,0) and (1,0). Both
+// points are 1.932610 m from (1, 0) < 2: J_visit = 1, cost + visit_weight * 1.
+TEST(DepTrail, EvasionPointsNearTheOldTrailPayTheVisitCost) {
+  const auto costs = [](double weight) {
+    Rig rig;
+    EXPECT_TRUE(rig.planner->Configure(
+        {{"visit_radius", 2.0}, {"visit_weight", weight}}, nullptr));
+    rig.goal = Pose2{10.0, 0.0, 0.0};
+    for (const double x : {0.0, 1.0, 2.0, 3.0}) {
+      rig.pose = Pose2{x, 0.0, x < 3.0 ? 0.0 : kPi};
+      if (x == 3.0) WallAhead(&rig);
+      rig.Plan();
+    }
+    return rig.diag().candidates;
+  };
+  const std::vector<Candidate> on = costs(1.0);
+  const std::vector<Candidate> off = costs(0.0);
+  ASSERT_EQ(on.size(), off.size());
+  ASSERT_GE(on.size(), 2u);
+  for (std::size_t k = 0; k < on.size(); ++k) {
+    if (on[k].is_goal) continue;
+    EXPECT_NEAR(on[k].point.x(), 2.1803300858899105, 1e-6);
+    EXPECT_EQ(on[k].j_visit, 1.0);
+    EXPECT_EQ(off[k].j_visit, 0.0);
+    EXPECT_NEAR(on[k].cost - off[k].cost, 1.0, 1e-12);
+  }
+}
+
+// First cycle: the wall ahead, goal (5, 0.5): DEP picks P_L = (0.819670, 1.530330) (see
+// WallAheadChoosesTheEvasionPointNearerTheGoal, J = 1.682101). Second cycle, same pose: a
+// narrow post 1.5 m straight ahead (beams -3..3) instead. P_L is no evasion point of this
+// scan, but as the last target it stays a candidate, reachable with the body fitting at it
+// (the post's nearest edge is 1.59 m off the line), at J - commit_bonus = 1.582101.
+TEST(DepCommit, TheLastTargetStaysACandidateAtADiscount) {
+  for (const double bonus : {0.1, 0.0}) {
+    Rig rig;
+    ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", bonus}}, nullptr));
+    rig.goal = Pose2{5.0, 0.5, 0.0};
+    WallAhead(&rig);
+    const PlannerOutput first = rig.Plan();
+    ASSERT_NEAR(first.target.x(), 0.8196699141100894, 1e-9);
+    rig.scan = EmptyScan(360);
+    SetArc(&rig.scan, -3, 3, 1.5);
+    rig.Plan();
+    int kept = -1;
+    for (std::size_t k = 0; k < rig.diag().candidates.size(); ++k) {
+      if ((rig.diag().candidates[k].point - first.target).norm() < 1e-12) kept = static_cast<int>(k);
+    }
+    if (bonus == 0.0) {
+      EXPECT_EQ(kept, -1);
+      continue;
+    }
+    ASSERT_GE(kept, 0);
+    EXPECT_NEAR(rig.diag().candidates[static_cast<std::size_t>(kept)].cost,
+                1.682101 - 0.1, 1e-6);
+  }
+}
+
 // ---- Parameters ----
 
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   Rig rig;
   const ParamMap p = rig.planner->Parameters();
-  EXPECT_EQ(p.size(), 11u);
+  EXPECT_EQ(p.size(), 16u);
   EXPECT_EQ(p.at("gap_middle"), 1.0);
+  EXPECT_EQ(p.at("goal_line_of_sight"), 1.0);
+  EXPECT_EQ(p.at("commit_bonus"), 0.1);
+  EXPECT_EQ(p.at("commit_radius"), 0.3);
+  EXPECT_EQ(p.at("visit_weight"), 1.0);
+  EXPECT_EQ(p.at("visit_radius"), 1.5);
   EXPECT_EQ(p.at("reach_margin"), 0.1);
   EXPECT_EQ(p.at("reach_max_scale"), 2.0);
   EXPECT_EQ(p.at("d_max"), 2.0);
@@ -503,6 +590,8 @@ Trace RunSequence(Rig* rig) {
 
 TEST(DepState, ResetGivesIdenticalReruns) {
   Rig rig;
+  // Without commitment, so the third run's first cycle shows keep-last (see below).
+  ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", 0.0}}, nullptr));
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Trace first = RunSequence(&rig);
   EXPECT_EQ(first.modes,
