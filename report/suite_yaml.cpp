@@ -39,9 +39,11 @@ bool CheckNesting(std::string_view text, const std::string& source, std::string*
     }
     if (line_start) {
       if (c == ' ' || c == '-' || c == '\t') {
-        if (++lead > 4 * kMaxDepth) return Fail(error, Pos(source, line, column) + too_deep);
+        ++lead;
       } else {
         line_start = false;
+        // Judged at the first content: a blanked comment line is all lead and no nesting.
+        if (lead > 4 * kMaxDepth) return Fail(error, Pos(source, line, column) + too_deep);
       }
     }
     if (quote) {

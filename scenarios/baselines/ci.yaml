@@ -1,6 +1,6 @@
 # Baseline of scenarios/suites/ci.yaml for `depbench check` (docs/suites.md, "The gate").
 #
-# Measured: `depbench suite scenarios/suites/ci.yaml -j 2` on 2026-12-12 after the DEP gap_middle change (15 trials
+# Measured: `depbench suite scenarios/suites/ci.yaml -j 2` on 2026-12-12 after the DEP commitment and trail memory change (15 trials
 # per group; the measured count is in each comment). How each number was chosen:
 #   min_success_rate  = the measured rate less 0.10, rounded down to a multiple of 0.05, and
 #                       never below 0. The gate already forgives noise (a group fails only when
@@ -12,12 +12,12 @@
 # Groups measured at 0 successes are kept with min_success_rate 0: they cannot regress, but a
 # group that disappears from the summary still fails the gate.
 groups:
-  # measured 9/15 = 0.600, median time 69.48 s; passes with >= 4/15
-  - {planner: dep, scenario: clutter, min_success_rate: 0.50, max_median_time_s: 87}
-  # measured 15/15 = 1.000, median time 31.62 s; passes with >= 12/15
-  - {planner: dep, scenario: l_corridor, min_success_rate: 0.90, max_median_time_s: 40}
-  # measured 0/15 = 0.000; passes with >= 0/15
-  - {planner: dep, scenario: u_shape, min_success_rate: 0.00}
+  # measured 11/15 = 0.733, median time 64.7 s; passes with >= 6/15
+  - {planner: dep, scenario: clutter, min_success_rate: 0.60, max_median_time_s: 81}
+  # measured 15/15 = 1.000, median time 32.8 s; passes with >= 12/15
+  - {planner: dep, scenario: l_corridor, min_success_rate: 0.90, max_median_time_s: 41}
+  # measured 15/15 = 1.000, median time 99.3 s; passes with >= 12/15
+  - {planner: dep, scenario: u_shape, min_success_rate: 0.90, max_median_time_s: 125}
   # measured 13/15 = 0.867, median time 49.72 s; passes with >= 8/15
   - {planner: vph, scenario: clutter, min_success_rate: 0.75, max_median_time_s: 63}
   # measured 15/15 = 1.000, median time 33.50 s; passes with >= 12/15

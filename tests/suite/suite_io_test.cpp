@@ -135,6 +135,20 @@ TEST(SuiteIo, BadSuitesAreRejectedWithLineAndColumn) {
   }
 }
 
+// A comment longer than 4 x 32 characters is blanked before the nesting pre-scan; it once
+// counted as 129 columns of indentation and was refused as "nesting too deep".
+TEST(SuiteIo, LongCommentLinesAreNotNesting) {
+  Suite s;
+  std::string error;
+  EXPECT_TRUE(LoadSuiteString("# " + std::string(200, 'x') + "\n"
+                              "scenarios: [{family: u_shape}]\nplanners: [dep]\n",
+                              "t.yaml", kScenarios, &s, &error)) << error;
+  // Real indentation that deep is still refused, at its first content.
+  EXPECT_FALSE(LoadSuiteString(std::string(140, ' ') + "a: 1\n", "t.yaml", kScenarios, &s,
+                               &error));
+  EXPECT_NE(error.find("t.yaml:1:141: nesting too deep"), std::string::npos) << error;
+}
+
 TEST(SuiteIo, ImpossibleJitterIsBadInputAtBuildTime) {
   // A start jitter of +-1e6 m puts the start outside the 18 m wide world in all but about
   // 1 in 70000 draws; 100 draws (fixed by the seed) all fail, so building reports it.
