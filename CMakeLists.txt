@@ -32,7 +32,17 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 QUIET)
 find_package(PkgConfig REQUIRED)
+# OSMesa: headers at build time (libosmesa6-dev), the library dlopened at the first picture
+# (report/plot/internal/gl_api.h). DEPBENCH_OSMESA_LIBRARY is the name dlopen gets: the
+# runtime soname, so only the runtime package (libosmesa6) is needed to draw.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+set(DEPBENCH_OSMESA_LIBRARY "libOSMesa.so.8" CACHE STRING "OSMesa library that report/plot dlopens")
+find_library(DEPBENCH_OSMESA_RUNTIME NAMES ${DEPBENCH_OSMESA_LIBRARY} HINTS ${OSMESA_LIBRARY_DIRS})
+if(NOT DEPBENCH_OSMESA_RUNTIME)
+  message(WARNING "${DEPBENCH_OSMESA_LIBRARY} not found: depbench will build, but drawing a picture "
+                  "will fail with one error line (set DEPBENCH_OSMESA_LIBRARY to the soname of "
+                  "your libOSMesa)")
+endif()
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(Threads REQUIRED)

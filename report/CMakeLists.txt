@@ -10,8 +10,17 @@ target_link_libraries(depbench_report_core PUBLIC depbench_sim nlohmann_json::nl
 if(_plot_sources)
   add_library(depbench_plot STATIC ${_plot_sources})
   target_include_directories(depbench_plot PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(depbench_plot PUBLIC depbench_report_core PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
-  target_compile_definitions(depbench_plot PRIVATE DEPBENCH_FONT="${DEPBENCH_FONT}")
+  # OSMesa is not linked: report/plot/gl_api.cpp dlopens it at the first picture, so a process
+  # that draws nothing never maps libOSMesa and libLLVM behind it (docs/performance.md, peak
+  # RSS). Only its headers are used here.
+  target_include_directories(depbench_plot PRIVATE
+                             $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_options(depbench_plot PRIVATE
+                         $<TARGET_PROPERTY:PkgConfig::OSMESA,INTERFACE_COMPILE_OPTIONS>)
+  target_link_libraries(depbench_plot PUBLIC depbench_report_core PNG::PNG Freetype::Freetype
+                        ${CMAKE_DL_LIBS})
+  target_compile_definitions(depbench_plot PRIVATE DEPBENCH_FONT="${DEPBENCH_FONT}"
+                             DEPBENCH_OSMESA_LIBRARY="${DEPBENCH_OSMESA_LIBRARY}")
 endif()
 
 add_library(depbench_report INTERFACE)

@@ -1,13 +1,13 @@
-// Geometry pass of report/plot: triangles -> OSMesa (llvmpipe) -> box filter.
+// Geometry pass of report/plot: triangles -> OSMesa (llvmpipe) -> box filter. OSMesa is
+// loaded at the first picture (internal/gl_api.h), so processes that draw nothing never map it.
 #include "report/plot/internal/canvas.h"
-
-#include <GL/gl.h>
-#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <numbers>
+
+#include "report/plot/internal/gl_api.h"
 
 namespace depbench::report::plot_internal {
 namespace {
@@ -206,57 +206,59 @@ bool Scene::RenderGeometry(int ss, Image* out, std::string* error) const {
   out->rgb.assign(static_cast<std::size_t>(width_) * height_ * 3, 0);
   GlCache& gl = Gl();
   std::lock_guard<std::mutex> lock(gl.mutex);
+  const GlApi* api = LoadGlApi(error);
+  if (api == nullptr) return false;
   if (gl.ctx == nullptr) {
-    gl.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    gl.ctx = api->CreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
     if (gl.ctx == nullptr) {
       *error = "plot: OSMesaCreateContextExt failed (no software OpenGL?)";
       return false;
     }
   }
   gl.buffer.resize(static_cast<std::size_t>(w) * h * 4);
-  if (!OSMesaMakeCurrent(gl.ctx, gl.buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+  if (!api->MakeCurrent(gl.ctx, gl.buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
     *error = "plot: OSMesaMakeCurrent failed for " + std::to_string(w) + " x " +
              std::to_string(h) + " px (supersampled); lower width_px or supersample";
     return false;
   }
   // Rows top first, so image row y is buffer row y.
-  OSMesaPixelStore(OSMESA_Y_UP, 0);
-  glViewport(0, 0, w, h);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, w, h, 0.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_DITHER);  // dithering would add position-dependent noise to blends
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDisable(GL_SCISSOR_TEST);
-  glClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  api->PixelStore(OSMESA_Y_UP, 0);
+  api->Viewport(0, 0, w, h);
+  api->MatrixMode(GL_PROJECTION);
+  api->LoadIdentity();
+  api->Ortho(0.0, w, h, 0.0, -1.0, 1.0);
+  api->MatrixMode(GL_MODELVIEW);
+  api->LoadIdentity();
+  api->Disable(GL_DEPTH_TEST);
+  api->Disable(GL_DITHER);  // dithering would add position-dependent noise to blends
+  api->Enable(GL_BLEND);
+  api->BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  api->Disable(GL_SCISSOR_TEST);
+  api->ClearColor(background_.r / 255.0f, background_.g / 255.0f, background_.b / 255.0f, 1.0f);
+  api->Clear(GL_COLOR_BUFFER_BIT);
 
   std::vector<float> xy(xy_.size());
   for (std::size_t i = 0; i < xy_.size(); ++i) xy[i] = static_cast<float>(xy_[i] * ss);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, xy.data());
-  glColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
+  api->EnableClientState(GL_VERTEX_ARRAY);
+  api->EnableClientState(GL_COLOR_ARRAY);
+  api->VertexPointer(2, GL_FLOAT, 0, xy.data());
+  api->ColorPointer(4, GL_UNSIGNED_BYTE, 0, rgba_.data());
   for (const Batch& b : batches_) {
     if (b.count == 0) continue;
     if (b.clipped) {
-      glEnable(GL_SCISSOR_TEST);
+      api->Enable(GL_SCISSOR_TEST);
       // GL's scissor origin is the bottom-left corner of the window.
-      glScissor(b.clip.left * ss, h - b.clip.bottom * ss, b.clip.width() * ss,
-                b.clip.height() * ss);
+      api->Scissor(b.clip.left * ss, h - b.clip.bottom * ss, b.clip.width() * ss,
+                   b.clip.height() * ss);
     } else {
-      glDisable(GL_SCISSOR_TEST);
+      api->Disable(GL_SCISSOR_TEST);
     }
-    glDrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
+    api->DrawArrays(GL_TRIANGLES, static_cast<GLint>(b.first), static_cast<GLsizei>(b.count));
   }
-  glFinish();
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisableClientState(GL_COLOR_ARRAY);
-  const GLenum gl_error = glGetError();
+  api->Finish();
+  api->DisableClientState(GL_VERTEX_ARRAY);
+  api->DisableClientState(GL_COLOR_ARRAY);
+  const GLenum gl_error = api->GetError();
   if (gl_error != GL_NO_ERROR) {
     *error = "plot: OpenGL error " + std::to_string(gl_error);
     return false;
