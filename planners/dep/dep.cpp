@@ -430,9 +430,17 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
 
   // No candidate. Keep the last target while the way to it is still clear and it is not
   // reached; this rides out cycles where a passable gap's edges flicker below C_min.
+  // With the reachability test on, also the body must still fit at the kept target from
+  // where the axle is now: the LiDAR corridor is empty for a target close ahead of the axle
+  // (it starts at the LiDAR, 0.35 m ahead), and all 7 bundled-suite collisions of dep were
+  // the PD driving the front into an obstacle toward such a target in keep-last.
   const bool last_clear =
       has_last_target_ &&
-      dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int);
+      dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int) &&
+      (!reach || dep::PathClear(returns_, scan.ranges, table_, lidar, in.pose.position(),
+                                dep::ArrivalEnd(in.pose.position(), last_target_, robot,
+                                                config_.reach_margin),
+                                robot.half_width() + config_.reach_margin));
   if (last_clear && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 keep = last_target_;
     return GuardTurn(in, Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_));

@@ -341,8 +341,9 @@ TEST(DepPlanner, NoCandidateDrivesIntoTheOpeningOnceAligned) {
 
 TEST(DepPlanner, NoCandidateKeepsTheLastTargetWhileItIsFreeThenTurnsEnclosed) {
   Rig rig;
-  // Without commitment, which would offer P_L pulled halfway in as a candidate (DepCommit).
-  ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", 0.0}}, nullptr));
+  // The paper's points (no reachability test, so no commitment and no arrival test): keep-last
+  // as the corridor from the LiDAR alone decides it. KeepLastNeedsTheBodyToFit: with the test.
+  ASSERT_TRUE(rig.planner->Configure({{"reach_margin", -1.0}}, nullptr));
   WallAhead(&rig);
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Vec2 first = rig.Plan().target;  // P_L = (0.819670, 1.530330), as above
@@ -365,6 +366,22 @@ TEST(DepPlanner, NoCandidateKeepsTheLastTargetWhileItIsFreeThenTurnsEnclosed) {
   EXPECT_NEAR(out.target.x(), 0.002703644666139371, kTol);
   EXPECT_NEAR(out.target.y(), 1.969615506024416, kTol);
   EXPECT_EQ(out.motion, Motion::kRotateInPlace);
+}
+
+// Same first cycle with the reachability test on (commitment off): at the 1.9 m ring the
+// LiDAR corridor to P_L is free, but the body would not fit at P_L: the line from the axle
+// moved on by front + margin = 0.75 m ends at (0.819670, 1.530330) * (1 + 0.75 / 1.736021) =
+// (1.173786, 2.191525), 2.34 m from the LiDAR, past the ring. Not kept: enclosed.
+TEST(DepPlanner, KeepLastNeedsTheBodyToFitAtTheTarget) {
+  Rig rig;
+  ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", 0.0}}, nullptr));
+  WallAhead(&rig);
+  rig.goal = Pose2{5.0, 0.5, 0.0};
+  ASSERT_NEAR(rig.Plan().target.x(), 0.8196699141100894, 1e-9);
+  rig.scan = EmptyScan(360);
+  SetArc(&rig.scan, 0, 359, 1.9);
+  rig.Plan();
+  EXPECT_EQ(rig.mode(), "enclosed");
 }
 
 TEST(DepPlanner, AtTheGoalTheGoalIsKept) {
@@ -590,8 +607,6 @@ Trace RunSequence(Rig* rig) {
 
 TEST(DepState, ResetGivesIdenticalReruns) {
   Rig rig;
-  // Without commitment, so the third run's first cycle shows keep-last (see below).
-  ASSERT_TRUE(rig.planner->Configure({{"commit_bonus", 0.0}}, nullptr));
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Trace first = RunSequence(&rig);
   EXPECT_EQ(first.modes,
@@ -603,14 +618,12 @@ TEST(DepState, ResetGivesIdenticalReruns) {
                         first.numbers.size() * sizeof(double)),
             0);
   EXPECT_EQ(first.modes, second.modes);
-  // Without Reset the first ring cycle still remembers the hole cycle's target: LiDAR
-  // (0.2 + 0.35 cos0.3, 0.1 + 0.35 sin0.3) = (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))
-  // = (-1.376, -0.388), 1.769 m from the LiDAR at (0.35, 0); ring points with along <= 1.769
-  // have cos(phi) <= 0.907, lateral >= 1.95 * 0.421 = 0.82 > 0.75: free, so it is kept;
-  // the hole cycle's turn was blocked (the 1 m ring is inside the body's sweep, see
-  // NoCandidateTurnsTowardTheWidestOpening), so no turn is under way: it is kept as keep-last.
+  // Without Reset the first ring cycle still remembers the hole cycle's target, (-1.376,
+  // -0.388) (LiDAR (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))), and the ring cycle,
+  // which has no candidate of its own, offers it (or the part of the way to it where the body
+  // fits) as the kept target and takes it (commitment); after Reset it was "enclosed".
   const Trace third = RunSequence(&rig);
-  EXPECT_EQ(third.modes[0], "keep-last");
+  EXPECT_EQ(third.modes[0], "keep-target");
 }
 
 TEST(DepState, DiagnosticsDoNotReallocateOnceWarm) {
