@@ -16,8 +16,16 @@ scenarios:
   - file: ../paper_4_2_corridor.yaml
 planners:
   - dep
-  # DEP as the paper writes it: no reachability test on the evasion points (docs/dep.md).
-  - {label: dep_paper, planner: dep, params: {reach_margin: -1}}
+  # DEP as the paper writes it (docs/dep.md): no reachability test on the evasion points
+  # (which also switches off the gap middle and commitment), the goal's corridor against
+  # the collision points only, no trail memory.
+  - label: dep_paper
+    planner: dep
+    params: {reach_margin: -1, goal_line_of_sight: 0, visit_weight: 0, commit_bonus: 0}
+  # Ablations of the additions of docs/dep.md, one switched off each.
+  - {label: dep_no_memory, planner: dep, params: {visit_weight: 0}}
+  - {label: dep_no_commit, planner: dep, params: {commit_bonus: 0}}
+  - {label: dep_no_sight, planner: dep, params: {goal_line_of_sight: 0}}
   - vph
   - vph_noclip
   - direct
