@@ -274,7 +274,8 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
                          1e-4;
     clearance_fresh = logged || clearance - moved <= std::max(min_clearance, options.danger_distance);
     if (clearance_fresh) {
-      clearance = sim.Clearance(options.clearance_search);
+      // The same bound caps how far the broad phase has to look.
+      clearance = sim.Clearance(options.clearance_search, clearance + moved);
       clearance_pose = pose_now;
       min_clearance = std::min(min_clearance, clearance);
       if (clearance <= options.danger_distance) ++danger_steps;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
@@ -92,44 +93,77 @@ class ContactCounter final : public b2ContactListener {
   Vec2 last_begin_point_ = Vec2::Zero();
 };
 
-// Nearest obstacle to the robot's true body polygon among the fixtures the broad phase
-// reports, by GJK (b2Distance) on the exact shapes.
-class NearestObstacle final : public b2QueryCallback {
+// Lower bound, metres, on the distance between anything inside AABB `a` and anything inside
+// AABB `b` (0 when they overlap).
+double AabbGap(const b2AABB& a, const b2AABB& b) {
+  const double dx = std::max({0.0, static_cast<double>(b.lowerBound.x - a.upperBound.x),
+                              static_cast<double>(a.lowerBound.x - b.upperBound.x)});
+  const double dy = std::max({0.0, static_cast<double>(b.lowerBound.y - a.upperBound.y),
+                              static_cast<double>(a.lowerBound.y - b.upperBound.y)});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+// A fixture child the broad phase reported, with the lower bound on its distance.
+struct ClearanceCandidate {
+  const b2Fixture* fixture;
+  int child;
+  double gap;  // m, AabbGap of the body's and the child's tight AABBs
+};
+
+// Collects the obstacle fixtures the broad phase reports near the body, with their AABB gaps.
+class CandidateCollector final : public b2QueryCallback {
  public:
-  NearestObstacle(const b2Body* robot, const b2PolygonShape* body, double limit)
-      : robot_(robot), limit_(limit) {
-    body_proxy_.Set(body, 0);
-  }
+  CandidateCollector(const b2Body* robot, const b2AABB& body_box,
+                     std::vector<ClearanceCandidate>* out)
+      : robot_(robot), body_box_(body_box), out_(out) {}
   bool ReportFixture(b2Fixture* fixture) override {
     if (fixture->GetBody() == robot_) return true;
-    const b2Shape* shape = fixture->GetShape();
-    for (int child = 0; child < shape->GetChildCount(); ++child) {
-      b2DistanceInput in;
-      in.proxyA = body_proxy_;
-      in.proxyB.Set(shape, child);
-      in.transformA = robot_->GetTransform();
-      in.transformB = fixture->GetBody()->GetTransform();
-      // Polygon skins are a Box2D artefact, not geometry: measure the cores, and take a
-      // circle's radius off by hand.
-      in.useRadii = false;
-      b2SimplexCache cache;
-      cache.count = 0;
-      b2DistanceOutput out;
-      b2Distance(&out, &cache, &in);
-      double d = static_cast<double>(out.distance);
-      if (shape->GetType() == b2Shape::e_circle) d -= static_cast<double>(shape->m_radius);
-      best_ = std::min(best_, std::max(0.0, d));
+    // A chain reports once per child proxy, but the callback is not told which: take all
+    // its children the first time.
+    for (const ClearanceCandidate& c : *out_) {
+      if (c.fixture == fixture) return true;
     }
-    return best_ > 0.0;  // touching: nothing can be nearer
+    const int children = fixture->GetShape()->GetChildCount();
+    for (int child = 0; child < children; ++child) {
+      out_->push_back({fixture, child, AabbGap(body_box_, fixture->GetAABB(child))});
+    }
+    return true;
   }
-  double best() const { return std::min(best_, limit_); }
 
  private:
   const b2Body* robot_;
-  double limit_;
-  b2DistanceProxy body_proxy_;
-  double best_ = std::numeric_limits<double>::infinity();
+  b2AABB body_box_;
+  std::vector<ClearanceCandidate>* out_;
 };
+
+// Exact distance (GJK, b2Distance, on the exact shapes) from the robot's true body polygon to
+// one obstacle child, 0 when touching.
+double BodyDistance(const b2Body* robot, const b2DistanceProxy& body, const b2Fixture& fixture,
+                    int child) {
+  const b2Shape* shape = fixture.GetShape();
+  b2DistanceInput in;
+  in.proxyA = body;
+  in.proxyB.Set(shape, child);
+  in.transformA = robot->GetTransform();
+  in.transformB = fixture.GetBody()->GetTransform();
+  // Polygon skins are a Box2D artefact, not geometry: measure the cores, and take a
+  // circle's radius off by hand.
+  in.useRadii = false;
+  b2SimplexCache cache;
+  cache.count = 0;
+  b2DistanceOutput out;
+  b2Distance(&out, &cache, &in);
+  double d = static_cast<double>(out.distance);
+  if (shape->GetType() == b2Shape::e_circle) d -= static_cast<double>(shape->m_radius);
+  return std::max(0.0, d);
+}
+
+// A candidate whose AABB gap exceeds the nearest distance found so far by more than this
+// (metres) cannot be nearer, and is not measured. The AABBs hold the exact shapes (and the
+// polygons' 1 cm skins besides), so the gap is a true lower bound; the margin only covers
+// GJK's float rounding (~1e-6 m at the coordinates of a scenario), which could otherwise put
+// a measured distance a hair below its own bound. The minimum is the same as measuring all.
+constexpr double kGapMargin = 1e-3;
 
 }  // namespace
 
@@ -171,6 +205,8 @@ struct Simulation::Impl {
     contacts_listener.set_robot(robot);
 
     lidar.emplace(s.lidar, s.robot.geometry.lidar_mount, seed, &world, robot);
+    body_proxy.Set(&body_shape, 0);
+    candidates.reserve(16);
   }
 
   // Robot frame pose with Box2D's unwrapped angle (for interpolation within a step).
@@ -190,6 +226,9 @@ struct Simulation::Impl {
   internal::Odometry odometry;
   std::optional<internal::Lidar> lidar;  // needs the world and the robot body first
   b2PolygonShape body_shape;             // the true body polygon (clearance)
+  b2DistanceProxy body_proxy;            // of body_shape, for GJK
+  // Clearance's scratch list, kept so that the step loop does not allocate once warm.
+  mutable std::vector<ClearanceCandidate> candidates;
   WheelState wheels;
   ContactStats contacts;
   bool was_touching = false;
@@ -278,15 +317,31 @@ bool Simulation::in_contact() const { return impl_->was_touching; }
 const ContactStats& Simulation::contacts() const { return impl_->contacts; }
 
 double Simulation::Clearance(double search_radius) const {
+  return Clearance(search_radius, search_radius);
+}
+
+double Simulation::Clearance(double search_radius, double upper_bound) const {
   const Impl& m = *impl_;
-  b2AABB box;
-  m.body_shape.ComputeAABB(&box, m.robot->GetTransform(), 0);
-  const float grow = static_cast<float>(search_radius);
+  b2AABB body_box;
+  m.body_shape.ComputeAABB(&body_box, m.robot->GetTransform(), 0);
+  // Anything within `reach` of the body has its AABB within `reach` of the body's AABB.
+  const float grow = static_cast<float>(std::min(search_radius, upper_bound));
+  b2AABB box = body_box;
   box.lowerBound -= b2Vec2(grow, grow);
   box.upperBound += b2Vec2(grow, grow);
-  NearestObstacle query(m.robot, &m.body_shape, search_radius);
-  m.world.QueryAABB(&query, box);
-  return query.best();
+  m.candidates.clear();
+  CandidateCollector collect(m.robot, body_box, &m.candidates);
+  m.world.QueryAABB(&collect, box);
+  // Nearest bound first: the first measurement then usually rules out all the others.
+  std::sort(m.candidates.begin(), m.candidates.end(),
+            [](const ClearanceCandidate& a, const ClearanceCandidate& b) { return a.gap < b.gap; });
+  double best = std::numeric_limits<double>::infinity();
+  for (const ClearanceCandidate& c : m.candidates) {
+    if (c.gap > best + kGapMargin) break;  // sorted: the rest are farther still
+    best = std::min(best, BodyDistance(m.robot, m.body_proxy, *c.fixture, c.child));
+    if (best <= 0.0) break;  // touching: nothing can be nearer
+  }
+  return std::min(best, search_radius);
 }
 
 bool Simulation::StateFinite() const {

@@ -79,6 +79,10 @@ class Simulation {
   /// touching), looked up through Box2D's broad phase within `search_radius` metres;
   /// returns `search_radius` when nothing is that close.
   double Clearance(double search_radius) const;
+  /// The same value, for a caller that knows the clearance is at most `upper_bound` metres
+  /// (say the last value plus how far any body point moved since): the broad phase is then
+  /// asked only that far out. A bound that is not one gives a wrong answer.
+  double Clearance(double search_radius, double upper_bound) const;
 
   /// True when the whole state (pose, velocities, wheels, odometry) is finite.
   bool StateFinite() const;

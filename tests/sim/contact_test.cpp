@@ -1,6 +1,8 @@
 // Contacts and clearance.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -117,6 +119,44 @@ TEST(Clearance, ZeroWhenOverlapping) {
   s.world.obstacles.push_back(Box{Vec2(1.1, 0.0), Vec2(1.0, 4.0), 0.0});  // face at 0.6 < 0.65
   Simulation sim(s, 1);
   EXPECT_EQ(sim.Clearance(2.0), 0.0);
+}
+
+// Clearance measures only the candidates whose AABB gap could beat the nearest found so far.
+// That pruning must not change the value: in a world of several obstacles, from many poses,
+// it equals bit for bit the minimum over worlds holding one obstacle each (where nothing
+// can be pruned), clipped at the search radius.
+TEST(Clearance, PrunedMinimumEqualsTheMinimumOverSingleObstacleWorlds) {
+  const std::vector<Obstacle> obstacles = {
+      Circle{Vec2(0.0, 1.6), 0.5},
+      Box{Vec2(-1.4, 0.0), Vec2(0.5, 0.5), 0.3},
+      Box{Vec2(0.0, -1.4), Vec2(3.0, 0.2), 0.0},  // a wall-like slab under the robot
+      Box{Vec2(0.0, 1.4), Vec2(3.0, 0.2), 0.0},   // and its mirror: a near tie with it
+      Polygon{{Vec2(1.5, -1.0), Vec2(2.5, -1.0), Vec2(2.0, -0.2)}},
+      Circle{Vec2(3.5, 2.5), 0.3},  // beyond the search radius from most poses
+  };
+  int measured_below_radius = 0;
+  for (int k = 0; k < 24; ++k) {
+    Scenario s = QuietScenario(DriveModel::kIdeal);
+    // Poses on a small spiral, every heading: the nearest obstacle changes among them.
+    const double a = 0.5 * k;
+    s.start = Pose2{0.3 * std::cos(a) + 0.02 * k, 0.3 * std::sin(a), 0.27 * k};
+    s.world.obstacles = obstacles;
+    const Simulation all(s, 1);
+    double expected = 2.0;
+    for (const Obstacle& o : obstacles) {
+      Scenario one = s;
+      one.world.obstacles = {o};
+      expected = std::min(expected, Simulation(one, 1).Clearance(2.0));
+    }
+    const double got = all.Clearance(2.0);
+    EXPECT_EQ(got, expected) << "pose " << k;
+    // A true upper bound (the value itself plus the runner's 1e-4 m) narrows the broad-phase
+    // query but gives the same value; so does one beyond the search radius.
+    EXPECT_EQ(all.Clearance(2.0, got + 1e-4), got) << "pose " << k;
+    EXPECT_EQ(all.Clearance(2.0, 5.0), got) << "pose " << k;
+    if (got < 2.0) ++measured_below_radius;
+  }
+  EXPECT_EQ(measured_below_radius, 24);  // every pose exercised the pruning, none the clip
 }
 
 TEST(Walls, OuterCornerIsMitred) {
