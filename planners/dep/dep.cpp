@@ -150,6 +150,7 @@ class DepPlanner final : public Planner {
     // Enough for a 1080-beam scan and 64 obstacles; a larger scan grows them once.
     collision_.reserve(1080);
     returns_.reserve(1080);
+    rings_.Reserve(1080);
     obstacles_.reserve(64);
     segments_.reserve(64);
     diagnostics_.evasion_left.reserve(64);
@@ -189,8 +190,9 @@ class DepPlanner final : public Planner {
   PlannerOutput GuardTurn(const PlannerInput& in, PlannerOutput out) {
     if (config_.reach_margin < 0.0 || out.motion != Motion::kRotateInPlace) return out;
     const Vec2 d = out.target - in.pose.position();
-    if (dep::TurnClear(returns_, in.scan.ranges, table_, dep::LidarPose(in.pose, in.robot),
-                       in.pose, std::atan2(d.y(), d.x()), in.robot, 0.0)) {
+    if (dep::ComputeTurnLimits(rings_.Within(TurnReach(in.robot, 0.0)),
+                               dep::LidarPose(in.pose, in.robot), in.pose, in.robot, 0.0)
+            .Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta))) {
       return out;
     }
     out.motion = Motion::kStop;
@@ -199,10 +201,22 @@ class DepPlanner final : public Planner {
     return out;
   }
 
+  // PathClear from the axle over the returns near enough to matter: a rectangle from the axle
+  // to `end`, `half` wide each side, lies within hypot(length, half) of the axle.
+  bool PathFree(const Pose2& lidar, const Vec2& axle, const Vec2& end, double half) const {
+    return dep::PathClear(rings_.Within(std::hypot((end - axle).norm(), half)), lidar, axle, end,
+                          half);
+  }
+  // Radius of the disc the inflated body sweeps turning about the axle.
+  static double TurnReach(const RobotGeometry& robot, double margin) {
+    return std::hypot(std::max(robot.front, robot.rear) + margin, robot.half_width() + margin);
+  }
+
   DepConfig config_;
   dep::BeamTable table_;
   std::vector<int> collision_;
   std::vector<int> returns_;  // every return, for the reachability test
+  dep::ReturnRings rings_;    // the same in the LiDAR frame, by distance from the axle
   std::vector<Obstacle> obstacles_;
   std::vector<Segment> segments_;
   bool has_last_target_ = false;
@@ -315,7 +329,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   const double d_int = DepLateralOffset(config_, robot);
 
   // Step 1, Eq. (14). No obstacle within d_max: straight to the goal (Sec. 3.1).
-  const double min_range = dep::DetectCollisions(scan, config_.d_max, &collision_);
+  // Every return too (for line of sight and reachability), in the same pass.
+  const double min_range = dep::DetectReturns(scan, config_.d_max, &collision_, &returns_);
   if (collision_.empty()) {
     obstacles_.clear();
     segments_.clear();
@@ -332,7 +347,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   const bool reach = config_.reach_margin >= 0.0;
   const bool sight = config_.goal_line_of_sight == 1.0;
   if (reach || sight) {
-    dep::DetectCollisions(scan, std::numeric_limits<double>::infinity(), &returns_);
+    rings_.Build(returns_, scan.ranges, table_, ToLocal(lidar, in.pose.position()));
   }
   const dep::Visibility vis = dep::CheckGoalVisible(sight ? returns_ : collision_, scan.ranges,
                                                     table_, min_range, lidar, goal, d_int);
@@ -345,7 +360,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   dep::TurnLimits turns;
   if (reach) {
     // Once per cycle: every candidate's turn is checked against the same two limits.
-    turns = dep::ComputeTurnLimits(returns_, scan.ranges, table_, lidar, in.pose, robot,
+    turns = dep::ComputeTurnLimits(rings_.Within(TurnReach(robot, config_.reach_margin)), lidar,
+                                   in.pose, robot,
                                    config_.reach_margin);
   }
   for (const Segment& s : segments_) {
@@ -364,7 +380,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     for (const double side : {+1.0, -1.0}) {
       const int edge = side > 0.0 ? s.left_edge : s.right_edge;
       Vec2 point;
-      if (dep::ReachableEvasionPoint(returns_, scan.ranges, table_, lidar, in.pose, robot,
+      if (dep::ReachableEvasionPoint(rings_, scan.ranges, lidar, in.pose, robot,
                                      config_.reach_margin, turns, edge, d_int, side,
                                      config_.reach_max_scale, &point)) {
         diagnostics_.candidates.push_back(
@@ -373,7 +389,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     }
     if (config_.gap_middle == 0.0 || s.gamma >= std::numbers::pi) continue;
     Vec2 middle;
-    if (dep::ReachableGapMiddle(returns_, scan.ranges, table_, lidar, in.pose, robot,
+    if (dep::ReachableGapMiddle(rings_, scan.ranges, lidar, in.pose, robot,
                                 config_.reach_margin, turns, s, &middle)) {
       diagnostics_.candidates.push_back(
           WithVisit(dep::ScoreCandidate(middle, in.pose, goal, config_, false)));
@@ -386,8 +402,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   if (reach && rotating_ && has_last_target_ &&
       (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 d = last_target_ - in.pose.position();
-    if (dep::PathClear(returns_, scan.ranges, table_, lidar, in.pose.position(), last_target_,
-                       robot.half_width() + config_.reach_margin) &&
+    if (PathFree(lidar, in.pose.position(), last_target_,
+                 robot.half_width() + config_.reach_margin) &&
         turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta))) {
       const Vec2 keep = last_target_;
       return Emit(in, keep, keep == goal, "keep-turn", last_turn_threshold_);
@@ -408,9 +424,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
       const Vec2 d = p - axle;
       if (d.norm() <= config_.commit_radius) break;
       if (turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)) &&
-          dep::PathClear(returns_, scan.ranges, table_, lidar, axle,
-                         dep::ArrivalEnd(axle, p, robot, config_.reach_margin),
-                         robot.half_width() + config_.reach_margin)) {
+          PathFree(lidar, axle, dep::ArrivalEnd(axle, p, robot, config_.reach_margin),
+                   robot.half_width() + config_.reach_margin)) {
         Candidate c = WithVisit(dep::ScoreCandidate(p, in.pose, goal, config_, false));
         c.cost -= config_.commit_bonus;
         kept = static_cast<int>(diagnostics_.candidates.size());
@@ -437,10 +452,10 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   const bool last_clear =
       has_last_target_ &&
       dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int) &&
-      (!reach || dep::PathClear(returns_, scan.ranges, table_, lidar, in.pose.position(),
-                                dep::ArrivalEnd(in.pose.position(), last_target_, robot,
-                                                config_.reach_margin),
-                                robot.half_width() + config_.reach_margin));
+      (!reach || PathFree(lidar, in.pose.position(),
+                          dep::ArrivalEnd(in.pose.position(), last_target_, robot,
+                                          config_.reach_margin),
+                          robot.half_width() + config_.reach_margin));
   if (last_clear && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 keep = last_target_;
     return GuardTurn(in, Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_));

@@ -53,6 +53,25 @@ double DetectCollisions(const Scan& scan, double d_max, std::vector<int>* collis
   return min_range;
 }
 
+double DetectReturns(const Scan& scan, double d_max, std::vector<int>* collision,
+                     std::vector<int>* returns) {
+  collision->clear();
+  returns->clear();
+  double min_range = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(scan.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    if (!IsCollisionBeam(scan, i, inf)) continue;
+    returns->push_back(i);
+    const double d = scan.ranges[static_cast<std::size_t>(i)];
+    if (d <= d_max) {
+      collision->push_back(i);
+      min_range = std::min(min_range, d);
+    }
+  }
+  return min_range;
+}
+
 int DeltaMaxBeams(double delta_max_rad, int beam_count) {
   if (beam_count <= 0 || !(delta_max_rad > 0.0)) return 1;
   const double spacing = kTwoPi / static_cast<double>(beam_count);
@@ -158,8 +177,48 @@ bool CorridorFree(std::span<const int> collision, std::span<const double> ranges
   return true;
 }
 
-bool PathClear(std::span<const int> returns, std::span<const double> ranges,
-               const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
+void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
+                  const BeamTable& table, std::vector<Vec2>* points) {
+  points->clear();
+  for (const int i : returns) {
+    if (i < 0 || i >= table.beam_count) continue;  // table from another scan: not in Plan
+    const std::size_t k = static_cast<std::size_t>(i);
+    points->emplace_back(ranges[k] * table.cos[k], ranges[k] * table.sin[k]);
+  }
+}
+
+void ReturnRings::Build(std::span<const int> returns, std::span<const double> ranges,
+                        const BeamTable& table, const Vec2& origin) {
+  ReturnPoints(returns, ranges, table, &scratch_);
+  ring_of_.clear();
+  int count[kRings] = {};
+  for (const Vec2& p : scratch_) {
+    const double q = (p - origin).squaredNorm() / kRingArea;  // no square root per point
+    const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
+    ring_of_.push_back(r);
+    ++count[r];
+  }
+  int start[kRings];
+  int sum = 0;
+  for (int r = 0; r < kRings; ++r) {
+    start[r] = sum;
+    sum += count[r];
+    ring_end_[r] = sum;
+  }
+  points_.resize(scratch_.size());
+  for (std::size_t k = 0; k < scratch_.size(); ++k) {
+    points_[static_cast<std::size_t>(start[ring_of_[k]]++)] = scratch_[k];
+  }
+}
+
+std::span<const Vec2> ReturnRings::Within(double radius) const {
+  // Ring r holds squared distances in [r, r + 1) kRingArea: radius^2 lies in ring floor(q).
+  const double q = radius * radius / kRingArea;
+  const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
+  return std::span<const Vec2>(points_).first(static_cast<std::size_t>(ring_end_[r]));
+}
+
+bool PathClear(std::span<const Vec2> points, const Pose2& lidar_pose, const Vec2& origin,
                const Vec2& point, double half_width) {
   const Vec2 o = ToLocal(lidar_pose, origin);  // everything in the LiDAR frame
   const Vec2 g = ToLocal(lidar_pose, point) - o;
@@ -167,11 +226,9 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
   if (!(length > 1e-9)) return true;
   const double ux = g.x() / length;
   const double uy = g.y() / length;
-  for (const int i : returns) {
-    if (i < 0 || i >= table.beam_count) continue;
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double qx = ranges[k] * table.cos[k] - o.x();
-    const double qy = ranges[k] * table.sin[k] - o.y();
+  for (const Vec2& p : points) {
+    const double qx = p.x() - o.x();
+    const double qy = p.y() - o.y();
     const double along = qx * ux + qy * uy;
     if (along < 0.0 || along > length) continue;
     if (std::abs(ux * qy - uy * qx) < half_width) return false;
@@ -179,8 +236,15 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
   return true;
 }
 
-TurnLimits ComputeTurnLimits(std::span<const int> returns, std::span<const double> ranges,
-                             const BeamTable& table, const Pose2& lidar_pose,
+bool PathClear(std::span<const int> returns, std::span<const double> ranges,
+               const BeamTable& table, const Pose2& lidar_pose, const Vec2& origin,
+               const Vec2& point, double half_width) {
+  std::vector<Vec2> points;
+  ReturnPoints(returns, ranges, table, &points);
+  return PathClear(points, lidar_pose, origin, point, half_width);
+}
+
+TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_pose,
                              const Pose2& robot_pose, const RobotGeometry& robot, double margin) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   TurnLimits limits{kInf, kInf};
@@ -199,18 +263,18 @@ TurnLimits ComputeTurnLimits(std::span<const int> returns, std::span<const doubl
     t = std::fmod(t, kTwoPi);
     return t < 0.0 ? t + kTwoPi : t;
   };
-  for (const int i : returns) {
-    if (i < 0 || i >= table.beam_count) continue;
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double qx = lidar_pose.x + ranges[k] * (cl * table.cos[k] - sl * table.sin[k]);
-    const double qy = lidar_pose.y + ranges[k] * (sl * table.cos[k] + cl * table.sin[k]);
+  const double reach2 = reach * reach;
+  for (const Vec2& p : points) {
+    const double qx = lidar_pose.x + (cl * p.x() - sl * p.y());
+    const double qy = lidar_pose.y + (sl * p.x() + cl * p.y());
     const double rx = qx - robot_pose.x;
     const double ry = qy - robot_pose.y;
     // The return in the body frame at the start heading.
     const double px = ct * rx + st * ry;
     const double py = -st * rx + ct * ry;
-    const double rho = std::hypot(px, py);
-    if (rho >= reach) continue;  // out of the swept disc: most returns stop here
+    const double rho2 = px * px + py * py;
+    if (rho2 >= reach2) continue;  // out of the swept disc: most returns stop here
+    const double rho = std::sqrt(rho2);
     if (px > -rear && px < front && std::abs(py) < half) return TurnLimits{-1.0, -1.0};
     // On the circle of radius rho, body angle u = |psi| lies inside the body when
     // |sin u| < half / rho, cos u < front / rho and cos u > -rear / rho: each bound is an
@@ -252,12 +316,14 @@ Vec2 ArrivalEnd(const Vec2& axle, const Vec2& point, const RobotGeometry& robot,
 bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
                const BeamTable& table, const Pose2& lidar_pose, const Pose2& robot_pose,
                double heading, const RobotGeometry& robot, double margin) {
-  return ComputeTurnLimits(returns, ranges, table, lidar_pose, robot_pose, robot, margin)
+  std::vector<Vec2> points;
+  ReturnPoints(returns, ranges, table, &points);
+  return ComputeTurnLimits(points, lidar_pose, robot_pose, robot, margin)
       .Allows(WrapAngle(heading - robot_pose.theta));
 }
 
-bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
-                           const BeamTable& table, const Pose2& lidar_pose,
+bool ReachableEvasionPoint(const ReturnRings& rings, std::span<const double> ranges,
+                           const Pose2& lidar_pose,
                            const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                            const TurnLimits& turns, int edge, double d_int, double side,
                            double max_scale, Vec2* point) {
@@ -271,7 +337,8 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
     const Vec2 d = p - axle;
     const double heading = d.norm() > 1e-9 ? std::atan2(d.y(), d.x()) : robot_pose.theta;
     if (turns.Allows(WrapAngle(heading - robot_pose.theta)) &&
-        PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin)) {
+        PathClear(rings.Within(std::hypot(d.norm(), robot.half_width() + margin)), lidar_pose,
+                  axle, p, robot.half_width() + margin)) {
       *point = p;
       return true;
     }
@@ -279,8 +346,8 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
   }
 }
 
-bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
-                        const BeamTable& table, const Pose2& lidar_pose,
+bool ReachableGapMiddle(const ReturnRings& rings, std::span<const double> ranges,
+                        const Pose2& lidar_pose,
                         const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                         const TurnLimits& turns, const Segment& segment, Vec2* point) {
   const int n = static_cast<int>(ranges.size());
@@ -314,7 +381,8 @@ bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ra
     const Vec2 d = p - axle;
     if (!(d.norm() > 1e-9)) return false;
     if (turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - robot_pose.theta)) &&
-        PathClear(returns, ranges, table, lidar_pose, axle, p, robot.half_width() + margin)) {
+        PathClear(rings.Within(std::hypot(d.norm(), robot.half_width() + margin)), lidar_pose,
+                  axle, p, robot.half_width() + margin)) {
       *point = p;
       return true;
     }

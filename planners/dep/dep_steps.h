@@ -36,6 +36,9 @@ bool IsCollisionBeam(const Scan& scan, int index, double d_max);
 /// Fills `collision` with the colliding beam indices in ascending order and returns the
 /// smallest colliding range in metres (+inf when there is none).
 double DetectCollisions(const Scan& scan, double d_max, std::vector<int>* collision);
+/// The same in one pass, with every return (any range) in `returns` as well.
+double DetectReturns(const Scan& scan, double d_max, std::vector<int>* collision,
+                     std::vector<int>* returns);
 
 // ---- Step 2, Eq. (15) ------------------------------------------------------------------
 
@@ -114,6 +117,39 @@ bool CorridorFree(std::span<const int> collision, std::span<const double> ranges
                   const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
                   double half_width);
 
+/// The returns' points in the LiDAR frame (range * (cos, sin) of the beam), computed once
+/// per cycle for the reachability tests below, in the order of the input.
+void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
+                  const BeamTable& table, std::vector<Vec2>* points);
+
+/// The same points grouped in rings by squared distance from `origin` (the axle, LiDAR
+/// frame), nearest ring first, so a test of a rectangle or disc round the axle visits only
+/// the rings it can reach. Reused cycle to cycle (clear, not free).
+class ReturnRings {
+ public:
+  static constexpr double kRingArea = 0.25;  // m^2 of squared distance per ring
+  static constexpr int kRings = 64;          // out to 4 m; the last ring takes all beyond
+  void Build(std::span<const int> returns, std::span<const double> ranges,
+             const BeamTable& table, const Vec2& origin);
+  /// Every point within `radius` of the origin, and some a little beyond (whole rings).
+  std::span<const Vec2> Within(double radius) const;
+  void Reserve(std::size_t n) {
+    points_.reserve(n);
+    scratch_.reserve(n);
+    ring_of_.reserve(n);
+  }
+
+ private:
+  std::vector<Vec2> points_;   // ring by ring
+  std::vector<Vec2> scratch_;  // input order
+  std::vector<int> ring_of_;
+  int ring_end_[kRings] = {};  // points_[ring_end_[r - 1] .. ring_end_[r]) lie in ring r
+};
+
+/// PathClear (below) over points already in the LiDAR frame (ReturnPoints).
+bool PathClear(std::span<const Vec2> points, const Pose2& lidar_pose, const Vec2& origin,
+               const Vec2& point, double half_width);
+
 /// Our reachability test (docs/dep.md, "Reachable evasion points"): true when no point of
 /// `returns` lies strictly inside the rectangle of half-width `half_width` from `origin` to
 /// `point` (both in the odometry frame; origin is the axle centre in the planner). Points
@@ -137,9 +173,8 @@ struct TurnLimits {
   bool Allows(double turn) const;
 };
 
-/// Ours: TurnLimits of the body at `robot_pose` against `returns`.
-TurnLimits ComputeTurnLimits(std::span<const int> returns, std::span<const double> ranges,
-                             const BeamTable& table, const Pose2& lidar_pose,
+/// Ours: TurnLimits of the body at `robot_pose` against `points` (ReturnPoints).
+TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_pose,
                              const Pose2& robot_pose, const RobotGeometry& robot, double margin);
 
 /// Ours: true when the body (inflated by `margin` on every side) turning on the spot about
@@ -155,8 +190,8 @@ bool TurnClear(std::span<const int> returns, std::span<const double> ranges,
 /// heading. d_int scaled by 1, 1.25, 1.5, ...
 /// up to `max_scale` (always tried once more at max_scale exactly). Writes the first clear
 /// point and returns true; false (and `point` untouched) when none is clear.
-bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double> ranges,
-                           const BeamTable& table, const Pose2& lidar_pose,
+bool ReachableEvasionPoint(const ReturnRings& rings, std::span<const double> ranges,
+                           const Pose2& lidar_pose,
                            const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                            const TurnLimits& turns, int edge, double d_int, double side,
                            double max_scale, Vec2* point);
@@ -164,8 +199,8 @@ bool ReachableEvasionPoint(std::span<const int> returns, std::span<const double>
 /// Ours: the middle of `segment`'s chord (between the returns of its two edges, Eq. (16)),
 /// or the point 0.75 or 0.5 of the way to it from the axle, whichever is first reachable as in
 /// ReachableEvasionPoint. Writes it and returns true; false (`point` untouched) when none is.
-bool ReachableGapMiddle(std::span<const int> returns, std::span<const double> ranges,
-                        const BeamTable& table, const Pose2& lidar_pose,
+bool ReachableGapMiddle(const ReturnRings& rings, std::span<const double> ranges,
+                        const Pose2& lidar_pose,
                         const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                         const TurnLimits& turns, const Segment& segment, Vec2* point);
 

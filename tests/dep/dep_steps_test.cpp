@@ -449,8 +449,12 @@ TEST(DepReach, TurnLimitsAreTheExactSweptAngles) {
   const std::vector<int> returns{Beam(-90)};
   const RobotGeometry robot;
   const Pose2 lidar{0.35, 0.0, 0.0};
+  std::vector<Vec2> points;
+  dep::ReturnPoints(returns, s.ranges, table, &points);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_NEAR(points[0].y(), -0.55, 1e-12);  // beam -90 deg at 0.55 m, LiDAR frame
   const dep::TurnLimits t =
-      dep::ComputeTurnLimits(returns, s.ranges, table, lidar, Pose2{0, 0, 0}, robot, 0.0);
+      dep::ComputeTurnLimits(points, lidar, Pose2{0, 0, 0}, robot, 0.0);
   EXPECT_NEAR(t.cw, 0.34349, 1e-4);
   EXPECT_NEAR(t.ccw, 4.61854, 1e-4);
   EXPECT_TRUE(t.Allows(-0.343));
@@ -459,8 +463,33 @@ TEST(DepReach, TurnLimitsAreTheExactSweptAngles) {
   // Margin 0.1: half 0.5, front 0.75 >= rho, so the front covers |psi| < asin(0.5 / rho)
   // = 0.87410 and the clockwise limit is -0.87410 + 1.00407 = 0.12997.
   const dep::TurnLimits m =
-      dep::ComputeTurnLimits(returns, s.ranges, table, lidar, Pose2{0, 0, 0}, robot, 0.1);
+      dep::ComputeTurnLimits(points, lidar, Pose2{0, 0, 0}, robot, 0.1);
   EXPECT_NEAR(m.cw, 0.12997, 1e-4);
+}
+
+// Returns on beams 0, 90, 180, 270 at 0.3, 0.6, 1.2, 5.0 m, origin at the LiDAR. Rings hold
+// squared distance in steps of 0.25 m^2: Within(r) keeps rings 0..floor(r^2 / 0.25), i.e.
+// every point with d^2 < (floor(r^2 / 0.25) + 1) * 0.25.
+TEST(DepReach, ReturnRingsKeepEveryPointWithinTheRadius) {
+  Scan s = EmptyScan(360);
+  s.ranges[0] = 0.3;
+  s.ranges[90] = 0.6;
+  s.ranges[180] = 1.2;
+  s.ranges[270] = 5.0;
+  std::vector<int> collision, returns;
+  // One pass: every return, and those within d_max = 1 as collision beams; min range 0.3.
+  EXPECT_EQ(dep::DetectReturns(s, 1.0, &collision, &returns), 0.3);
+  EXPECT_EQ(returns, (std::vector<int>{0, 90, 180, 270}));
+  EXPECT_EQ(collision, (std::vector<int>{0, 90}));
+  dep::BeamTable table;
+  table.Build(360);
+  dep::ReturnRings rings;
+  rings.Build(returns, s.ranges, table, Vec2::Zero());
+  EXPECT_EQ(rings.Within(0.5).size(), 2u);   // ring 1: d^2 < 0.5, d < 0.707: 0.3, 0.6
+  EXPECT_EQ(rings.Within(1.0).size(), 2u);   // ring 4: d < 1.118
+  EXPECT_EQ(rings.Within(1.2).size(), 3u);   // ring 5: d < 1.225: and 1.2
+  EXPECT_EQ(rings.Within(10.0).size(), 4u);  // the last ring takes everything beyond 4 m
+  EXPECT_NEAR(rings.Within(10.0)[3].y(), -5.0, 1e-12);  // farthest last: beam 270 = -90 deg
 }
 
 }  // namespace
