@@ -1,7 +1,7 @@
 // The OSMesa and OpenGL entry points the geometry pass uses, reached through dlopen at the
-// first picture instead of being linked. Linking libOSMesa maps it and its chain (libLLVM,
-// libz3, libicu, libxml2: 27 libraries) into every depbench process and relocates them at
-// start: about 43 MB of resident pages and 24 M instructions, before a run that draws nothing
+// first picture instead of being linked. Linking libOSMesa maps it and its chain (libLLVM-15,
+// libz3, libicu, libxml2 and more: 14 libraries) into every depbench process and relocates them
+// at start: 47 MB of resident pages and 25 M instructions before a run that draws nothing
 // (docs/performance.md, peak RSS). The headers still come from libosmesa6-dev, so every
 // pointer has the exact type of the declaration it stands for.
 #pragma once
