@@ -40,6 +40,10 @@ class Lidar {
 
  private:
   double BeamTime(std::int64_t beam) const;
+  // rad: the largest turn within one step that Advance rotates by series (the first
+  // omitted terms, phi^10 / 10! and phi^11 / 11!, are under 3e-20 there); a 200 Hz step
+  // turns by under 0.02 rad below 4 rad/s.
+  static constexpr double kSeriesTurn = 0.05;
 
   LidarConfig config_;
   Pose2 mount_;
@@ -48,6 +52,7 @@ class Lidar {
   Rng range_rng_;
   Rng dropout_rng_;
   std::int64_t next_beam_ = 0;  // beams cast since t = 0 (revolution = next_beam_ / N)
+  int beam_in_turn_ = 0;        // next_beam_ mod N, counted (no division per beam)
   double beam_period_;          // s, T / N
   std::vector<double> dir_x_;   // beam directions in the robot frame (mount yaw included)
   std::vector<double> dir_y_;

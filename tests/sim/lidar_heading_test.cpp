@@ -1,0 +1,104 @@
+// Lidar::Advance turns the step's start heading by the part of the step's turn due at each
+// beam (series for cos and sin of that small angle) instead of calling cos and sin of the
+// interpolated heading per beam. The ranges must be the very same doubles as the direct
+// computation: here a second Lidar with the same seed is driven beam by beam through Cast()
+// with std::cos and std::sin of theta0 + s (theta1 - theta0), as Advance did before.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include <box2d/box2d.h>
+#include <gtest/gtest.h>
+
+#include "planners/scan.h"
+#include "sim/internal/lidar.h"
+#include "sim/internal/world_builder.h"
+#include "sim/scenario.h"
+#include "tests/sim/sim_test_util.h"
+
+namespace depbench::sim {
+namespace {
+
+struct TestWorld {
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* robot = nullptr;
+  explicit TestWorld(const WorldConfig& config) {
+    b2BodyDef ground;
+    internal::AddObstacles(world.CreateBody(&ground), config);
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    robot = world.CreateBody(&def);
+    b2PolygonShape body;
+    body.SetAsBox(0.3f, 0.2f);
+    robot->CreateFixture(&body, 1.0f);
+  }
+};
+
+// The pose of the robot at step k: driving a curve whose yaw rate sweeps from slow turns up
+// to 14 rad/s (0.07 rad a step, above Lidar's series limit of 0.05 rad), so both of
+// Advance's paths are taken.
+Pose2 PoseAt(std::int64_t k, double dt) {
+  const double t = static_cast<double>(k) * dt;
+  const double theta = 0.3 + 0.7 * t * t * t;  // yaw rate 2.1 t^2: 14 rad/s at t = 2.58 s
+  return {0.4 * std::sin(0.9 * t), -0.3 + 0.25 * t, theta};
+}
+
+TEST(LidarHeading, RangesAreTheDoublesOfTheDirectComputation) {
+  WorldConfig world;
+  world.obstacles.push_back(testing::SquareRoom(Vec2(0.0, 0.0), 3.0));
+  world.obstacles.push_back(Circle{Vec2(1.2, 0.8), 0.35});
+  world.obstacles.push_back(Box{Vec2(-1.0, -1.5), Vec2(0.8, 0.3), 0.4});
+  LidarConfig config;  // defaults: 360 beams, 5.5 Hz, rotating, range noise on
+  config.dropout = 0.05;
+  const Pose2 mount{0.12, -0.03, 0.2};
+  const std::uint64_t seed = 7;
+  TestWorld a(world), b(world);
+  internal::Lidar advanced(config, mount, seed, &a.world, a.robot);
+  internal::Lidar direct(config, mount, seed, &b.world, b.robot);
+
+  const double dt = 0.005;
+  const int n = config.beams;
+  const double beam_period = 1.0 / (config.rate_hz * n);
+  std::vector<double> expected;  // every beam cast so far, in order
+  std::int64_t beam = 0;
+  int scans = 0, series_beams = 0, direct_beams = 0;
+  for (std::int64_t k = 0; k < 600; ++k) {  // 3 s: 16 revolutions
+    const double t0 = static_cast<double>(k) * dt, t1 = static_cast<double>(k + 1) * dt;
+    const Pose2 p0 = PoseAt(k, dt), p1 = PoseAt(k + 1, dt);
+    advanced.Advance(t0, p0, t1, p1);
+    const double span = t1 - t0;
+    for (;;) {  // the beams due in (t0, t1], each from the pose at its own time
+      const double t = (static_cast<double>(beam) + 0.5) * beam_period;
+      if (t > t1 + 1e-9 * span) break;
+      const double s = std::clamp((t - t0) / span, 0.0, 1.0);
+      const double theta = p0.theta + s * (p1.theta - p0.theta);
+      const double c = std::cos(theta), sn = std::sin(theta);
+      const double x = p0.x + s * (p1.x - p0.x), y = p0.y + s * (p1.y - p0.y);
+      const b2Vec2 from(static_cast<float>(x + c * mount.x - sn * mount.y),
+                        static_cast<float>(y + sn * mount.x + c * mount.y));
+      const double a_beam = mount.theta + planners::WrapAngle(
+          2.0 * std::numbers::pi * static_cast<double>(beam % n) / static_cast<double>(n));
+      const double dx = std::cos(a_beam), dy = std::sin(a_beam);
+      expected.push_back(direct.Cast(from, c * dx - sn * dy, sn * dx + c * dy));
+      (std::fabs(s * (p1.theta - p0.theta)) <= 0.05 ? series_beams : direct_beams)++;
+      ++beam;
+    }
+    if (advanced.scan_ready()) {
+      const planners::Scan& scan = advanced.Take();
+      const std::size_t first = static_cast<std::size_t>(scans) * static_cast<std::size_t>(n);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_EQ(scan.ranges[static_cast<std::size_t>(i)], expected[first + static_cast<std::size_t>(i)])
+            << "scan " << scans << " beam " << i;
+      }
+      ++scans;
+    }
+  }
+  EXPECT_EQ(scans, 16);  // floor(3 s * 5.5 Hz)
+  EXPECT_GT(series_beams, 1000);
+  EXPECT_GT(direct_beams, 100);
+}
+
+}  // namespace
+}  // namespace depbench::sim
