@@ -189,11 +189,15 @@ void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
 
 void ReturnRings::Build(std::span<const int> returns, std::span<const double> ranges,
                         const BeamTable& table, const Vec2& origin) {
-  ReturnPoints(returns, ranges, table, &scratch_);
+  scratch_.clear();
   ring_of_.clear();
   int count[kRings] = {};
-  for (const Vec2& p : scratch_) {
-    const double q = (p - origin).squaredNorm() / kRingArea;  // no square root per point
+  for (const int i : returns) {
+    if (i < 0 || i >= table.beam_count) continue;  // as ReturnPoints
+    const std::size_t k = static_cast<std::size_t>(i);
+    const Vec2 p(ranges[k] * table.cos[k], ranges[k] * table.sin[k]);
+    scratch_.push_back(p);
+    const double q = (p - origin).squaredNorm() * (1.0 / kRingArea);  // no square root
     const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
     ring_of_.push_back(r);
     ++count[r];
