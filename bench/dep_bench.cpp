@@ -10,6 +10,7 @@
 #include "planners/dep/dep.h"
 #include "planners/dep/dep_steps.h"
 #include "planners/planner.h"
+#include "report/perf.h"
 
 namespace {
 
@@ -45,10 +46,28 @@ void RunPlan(benchmark::State& state, const Scan& scan) {
 }
 
 void BM_DepPlanClutter(benchmark::State& state) { RunPlan(state, ClutterScan()); }
+
+// The scan `depbench bench` times (planner_median_us): paper_4_2_corridor's first scan from
+// its start, walls 1 m to each side, so most returns lie within the body's swept disc.
+void BM_DepPlanCorridorStart(benchmark::State& state) {
+  const depbench::sim::Scenario& c = depbench::bench::Corridor();
+  const Scan scan = depbench::report::FirstScan(c, c.seed);
+  std::unique_ptr<Planner> planner = CreateDepPlanner();
+  for (auto _ : state) {
+    const PlannerInput in{scan, c.start, c.goal, c.robot.geometry, 0.0};
+    benchmark::DoNotOptimize(planner->Plan(in));
+    benchmark::ClobberMemory();
+  }
+  state.counters["candidates"] = static_cast<double>(planner->diagnostics().candidates.size());
+}
 void BM_DepPlanInsideU(benchmark::State& state) { RunPlan(state, UScan()); }
 
 BENCHMARK(BM_DepPlanClutter)->MinWarmUpTime(0.2)->Repetitions(15)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DepPlanInsideU)->MinWarmUpTime(0.2)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DepPlanCorridorStart)
+    ->MinWarmUpTime(0.2)
+    ->Repetitions(15)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 
