@@ -245,6 +245,22 @@ TEST(DepPlanner, GoalVisibleByFreeCorridorAlone) {
   EXPECT_TRUE(out.target_is_goal);
 }
 
+// A U in the LiDAR frame: side walls y = +-half for x in [-3, 1], closed end x = 1 (beam
+// angles whole degrees), ranges to the nearest wall.
+void SetU(Rig* rig, double half) {
+  for (int i = 0; i < 360; ++i) {
+    const double a = Deg(i);
+    double best = std::numeric_limits<double>::infinity();
+    if (std::cos(a) > 1e-12 && std::abs(std::tan(a)) <= half) best = 1.0 / std::cos(a);
+    if (std::abs(std::sin(a)) > 1e-12) {
+      const double t = half / std::abs(std::sin(a));
+      const double x = t * std::cos(a);
+      if (x >= -3.0 && x <= 1.0) best = std::min(best, t);
+    }
+    if (std::isfinite(best)) rig->scan.ranges[static_cast<std::size_t>(i)] = best;
+  }
+}
+
 TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
   // LiDAR frame: side walls y = +-0.95 for x in [-3, 1], closed end x = 1. Within d_max the
   // walls are seen from -151 to 151 deg (0.95 / sin 151 = 1.959532 <= 2, 152 deg: 2.0236):
@@ -252,17 +268,7 @@ TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
   // 2 * 1.959532 * sin 29 = 1.9 >= 1.5: valid, behind. Goal (5, 0) beyond the closed end.
   // P_L = (1.959532 cos151 - 0.75 sin151 + 0.35, 0.95 + 0.75 cos151) = (-1.727453, 0.294035).
   Rig rig;
-  for (int i = 0; i < 360; ++i) {
-    const double a = Deg(i);
-    double best = std::numeric_limits<double>::infinity();
-    if (std::cos(a) > 1e-12 && std::abs(std::tan(a)) <= 0.95) best = 1.0 / std::cos(a);
-    if (std::abs(std::sin(a)) > 1e-12) {
-      const double t = 0.95 / std::abs(std::sin(a));
-      const double x = t * std::cos(a);
-      if (x >= -3.0 && x <= 1.0) best = std::min(best, t);
-    }
-    if (std::isfinite(best)) rig.scan.ranges[static_cast<std::size_t>(i)] = best;
-  }
+  SetU(&rig, 0.95);
   const PlannerOutput out = rig.Plan();
   EXPECT_FALSE(rig.diag().goal_visible);
   ASSERT_EQ(rig.diag().evasion_left.size(), 1u);
@@ -287,17 +293,7 @@ TEST(DepPlanner, InsideAUTheWayOutBehindIsTakenTurningOnTheSpot) {
 // margin. The fallback then checks the turn with the bare body (corner 0.763 m): clear.
 TEST(DepPlanner, InsideANarrowUTheTurnIsCheckedExactly) {
   Rig rig;
-  for (int i = 0; i < 360; ++i) {
-    const double a = Deg(i);
-    double best = std::numeric_limits<double>::infinity();
-    if (std::cos(a) > 1e-12 && std::abs(std::tan(a)) <= 0.9) best = 1.0 / std::cos(a);
-    if (std::abs(std::sin(a)) > 1e-12) {
-      const double t = 0.9 / std::abs(std::sin(a));
-      const double x = t * std::cos(a);
-      if (x >= -3.0 && x <= 1.0) best = std::min(best, t);
-    }
-    if (std::isfinite(best)) rig.scan.ranges[static_cast<std::size_t>(i)] = best;
-  }
+  SetU(&rig, 0.9);
   const PlannerOutput out = rig.Plan();
   EXPECT_TRUE(rig.diag().candidates.empty());
   EXPECT_EQ(rig.mode(), "turn-widest");
