@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/common/test_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -33,11 +35,7 @@ std::string Slurp(const fs::path& p) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("depbench_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = depbench::test::FreshTestDir("depbench_cli");
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/common/test_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -42,10 +44,7 @@ struct Result {
 class OsMesaCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("depbench_osmesa_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = depbench::test::FreshTestDir("depbench_osmesa_cli");
     fs::create_directories(dir_ / "ld");
   }
   void TearDown() override { fs::remove_all(dir_); }

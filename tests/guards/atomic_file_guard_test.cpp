@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/test_dir.h"
 #include "report/atomic_file.h"
 
 namespace depbench::report {
@@ -23,11 +24,7 @@ namespace fs = std::filesystem;
 class AtomicFileGuard : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("depbench_atomic_guard_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = depbench::test::FreshTestDir("depbench_atomic_guard");
   }
   void TearDown() override {
     fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::replace);

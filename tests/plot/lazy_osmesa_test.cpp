@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/test_dir.h"
 #include "report/plot/plot.h"
 
 namespace depbench::report {
@@ -104,11 +105,7 @@ Child RunChild(const std::string& test, const std::string& env, const fs::path& 
 class LazyOsMesa : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("depbench_lazy_osmesa_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = depbench::test::FreshTestDir("depbench_lazy_osmesa");
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/common/test_dir.h"
 #include "report/atomic_file.h"
 #include "report/gate.h"
 #include "report/suite_io.h"
@@ -45,11 +46,7 @@ vary:
 class SuiteCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("depbench_suite_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = depbench::test::FreshTestDir("depbench_suite_cli");
     suite_ = (dir_ / "small.yaml").string();
     std::ofstream(suite_) << kSuite;
   }
