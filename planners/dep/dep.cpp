@@ -136,7 +136,6 @@ class DepPlanner final : public Planner {
     trail_.clear();
     trail_next_ = 0;
     path_length_ = 0.0;
-    has_last_position_ = false;
     diagnostics_.Clear();
     Reserve();
   }
@@ -162,7 +161,7 @@ class DepPlanner final : public Planner {
 
   // Ours (docs/dep.md, "Trail memory"): where the axle has been, in the odometry frame, with
   // the path length at which each point was recorded. A ring: past kTrailCapacity points
-  // (about 1 km at the default spacing) the oldest are forgotten.
+  // (about 2 km at the default 0.5 m spacing) the oldest are forgotten.
   struct TrailPoint {
     Vec2 position;
     double path_length;
@@ -190,7 +189,7 @@ class DepPlanner final : public Planner {
   PlannerOutput GuardTurn(const PlannerInput& in, PlannerOutput out) {
     if (config_.reach_margin < 0.0 || out.motion != Motion::kRotateInPlace) return out;
     const Vec2 d = out.target - in.pose.position();
-    if (dep::ComputeTurnLimits(rings_.Within(TurnReach(in.robot, 0.0)),
+    if (dep::ComputeTurnLimits(rings_.Within(dep::TurnReach(in.robot, 0.0)),
                                dep::LidarPose(in.pose, in.robot), in.pose, in.robot, 0.0)
             .Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta))) {
       return out;
@@ -207,9 +206,12 @@ class DepPlanner final : public Planner {
     return dep::PathClear(rings_.Within(std::hypot((end - axle).norm(), half)), lidar, axle, end,
                           half);
   }
-  // Radius of the disc the inflated body sweeps turning about the axle.
-  static double TurnReach(const RobotGeometry& robot, double margin) {
-    return std::hypot(std::max(robot.front, robot.rear) + margin, robot.half_width() + margin);
+  // PathFree to the point moved on by the front overhang: the inflated body fits at `p` too
+  // (used for targets kept from an earlier cycle, which the robot may really reach).
+  bool BodyFits(const Pose2& lidar, const Vec2& axle, const Vec2& p,
+                const RobotGeometry& robot) const {
+    return PathFree(lidar, axle, dep::ArrivalEnd(axle, p, robot, config_.reach_margin),
+                    robot.half_width() + config_.reach_margin);
   }
 
   DepConfig config_;
@@ -229,15 +231,14 @@ class DepPlanner final : public Planner {
   Vec2 last_recorded_ = Vec2::Zero();
   std::vector<TrailPoint> near_trail_;  // this cycle's counting trail points near the robot
   double path_length_ = 0.0;    // travelled by the axle since Reset, metres
-  Vec2 last_position_ = Vec2::Zero();
-  bool has_last_position_ = false;
+  Vec2 last_position_ = Vec2::Zero();  // at the last cycle (valid once trail_ is not empty)
   PlanDiagnostics diagnostics_;
 };
 
 void DepPlanner::RecordTrail(const Vec2& position) {
-  if (has_last_position_) path_length_ += (position - last_position_).norm();
+  // The first call records the first trail point, so an empty trail means no last position.
+  if (!trail_.empty()) path_length_ += (position - last_position_).norm();
   last_position_ = position;
-  has_last_position_ = true;
   if (!trail_.empty() &&
       (position - last_recorded_).norm() < config_.visit_radius / 3.0) {
     return;
@@ -295,21 +296,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     return out;
   }
   const double rotate = config_.rotate_in_place_angle;
-  if (config_.visit_weight > 0.0) {
-    RecordTrail(in.pose.position());
-    // Only trail points that count (travelled past) and could be near a candidate: every
-    // candidate lies within reach_max_scale * (d_max + d_int) of the LiDAR.
-    near_trail_.clear();
-    const double reach = std::max(1.0, config_.reach_max_scale) *
-                             (config_.d_max + DepLateralOffset(config_, robot)) +
-                         robot.lidar_mount.position().norm() + config_.visit_radius;
-    for (const TrailPoint& q : trail_) {
-      if (path_length_ - q.path_length >= config_.visit_radius &&
-          (q.position - in.pose.position()).squaredNorm() <= reach * reach) {
-        near_trail_.push_back(q);
-      }
-    }
-  }
+  if (config_.visit_weight > 0.0) RecordTrail(in.pose.position());
 
   // The goal when reached: keep it so the controller can turn to the goal heading.
   if ((goal - in.pose.position()).norm() <= config_.goal_reached_radius) {
@@ -339,6 +326,21 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
     return Emit(in, goal, true, "goal", rotate);
   }
 
+  // Only trail points that count (travelled past) and could be near a candidate: every
+  // candidate lies within reach_max_scale * (d_max + d_int) of the LiDAR. Not needed on the
+  // cycles above, which score no evasion point.
+  near_trail_.clear();
+  if (config_.visit_weight > 0.0) {
+    const double reach = std::max(1.0, config_.reach_max_scale) * (config_.d_max + d_int) +
+                         robot.lidar_mount.position().norm() + config_.visit_radius;
+    for (const TrailPoint& q : trail_) {
+      if (path_length_ - q.path_length >= config_.visit_radius &&
+          (q.position - in.pose.position()).squaredNorm() <= reach * reach) {
+        near_trail_.push_back(q);
+      }
+    }
+  }
+
   // Steps 2-3, Eqs. (15)-(18).
   dep::ClusterObstacles(collision_, n, dep::DeltaMaxBeams(config_.delta_max, n), &obstacles_);
   dep::ValidateSegments(obstacles_, scan.ranges, c_min, &segments_);
@@ -360,9 +362,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   dep::TurnLimits turns;
   if (reach) {
     // Once per cycle: every candidate's turn is checked against the same two limits.
-    turns = dep::ComputeTurnLimits(rings_.Within(TurnReach(robot, config_.reach_margin)), lidar,
-                                   in.pose, robot,
-                                   config_.reach_margin);
+    turns = dep::ComputeTurnLimits(rings_.Within(dep::TurnReach(robot, config_.reach_margin)),
+                                   lidar, in.pose, robot, config_.reach_margin);
   }
   for (const Segment& s : segments_) {
     if (!s.valid) continue;
@@ -424,8 +425,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
       const Vec2 d = p - axle;
       if (d.norm() <= config_.commit_radius) break;
       if (turns.Allows(WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)) &&
-          PathFree(lidar, axle, dep::ArrivalEnd(axle, p, robot, config_.reach_margin),
-                   robot.half_width() + config_.reach_margin)) {
+          BodyFits(lidar, axle, p, robot)) {
         Candidate c = WithVisit(dep::ScoreCandidate(p, in.pose, goal, config_, false));
         c.cost -= config_.commit_bonus;
         kept = static_cast<int>(diagnostics_.candidates.size());
@@ -452,10 +452,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& in) {
   const bool last_clear =
       has_last_target_ &&
       dep::CorridorFree(collision_, scan.ranges, table_, lidar, last_target_, d_int) &&
-      (!reach || PathFree(lidar, in.pose.position(),
-                          dep::ArrivalEnd(in.pose.position(), last_target_, robot,
-                                          config_.reach_margin),
-                          robot.half_width() + config_.reach_margin));
+      (!reach || BodyFits(lidar, in.pose.position(), last_target_, robot));
   if (last_clear && (last_target_ - in.pose.position()).norm() > config_.goal_reached_radius) {
     const Vec2 keep = last_target_;
     return GuardTurn(in, Emit(in, keep, keep == goal, "keep-last", last_turn_threshold_));

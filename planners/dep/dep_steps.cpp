@@ -189,14 +189,10 @@ void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
 
 void ReturnRings::Build(std::span<const int> returns, std::span<const double> ranges,
                         const BeamTable& table, const Vec2& origin) {
-  scratch_.clear();
+  ReturnPoints(returns, ranges, table, &scratch_);
   ring_of_.clear();
   int count[kRings] = {};
-  for (const int i : returns) {
-    if (i < 0 || i >= table.beam_count) continue;  // as ReturnPoints
-    const std::size_t k = static_cast<std::size_t>(i);
-    const Vec2 p(ranges[k] * table.cos[k], ranges[k] * table.sin[k]);
-    scratch_.push_back(p);
+  for (const Vec2& p : scratch_) {
     const double q = (p - origin).squaredNorm() * (1.0 / kRingArea);  // no square root
     const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
     ring_of_.push_back(r);
@@ -248,6 +244,10 @@ bool PathClear(std::span<const int> returns, std::span<const double> ranges,
   return PathClear(points, lidar_pose, origin, point, half_width);
 }
 
+double TurnReach(const RobotGeometry& robot, double margin) {
+  return std::hypot(std::max(robot.front, robot.rear) + margin, robot.half_width() + margin);
+}
+
 TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_pose,
                              const Pose2& robot_pose, const RobotGeometry& robot, double margin) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -255,7 +255,7 @@ TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_po
   const double front = robot.front + margin;
   const double rear = robot.rear + margin;
   const double half = robot.half_width() + margin;
-  const double reach = std::hypot(std::max(front, rear), half);
+  const double reach = TurnReach(robot, margin);
   const double cl = std::cos(lidar_pose.theta);
   const double sl = std::sin(lidar_pose.theta);
   const double ct = std::cos(robot_pose.theta);

@@ -173,6 +173,10 @@ struct TurnLimits {
   bool Allows(double turn) const;
 };
 
+/// Radius of the disc the body, inflated by `margin`, sweeps turning about the axle, metres:
+/// returns farther away cannot limit a turn.
+double TurnReach(const RobotGeometry& robot, double margin);
+
 /// Ours: TurnLimits of the body at `robot_pose` against `points` (ReturnPoints).
 TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_pose,
                              const Pose2& robot_pose, const RobotGeometry& robot, double margin);
