@@ -7,8 +7,12 @@
 // docs/metrics.md ("Difficulty").
 #pragma once
 
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -71,6 +75,22 @@ bool ComputeDifficulty(const sim::Scenario& scenario, const std::vector<Vec2>& p
 bool ComputeScenarioDifficulty(const sim::Scenario& scenario, const DifficultyConfig& config,
                                const ShortestPathCache* cache, Difficulty* difficulty,
                                std::string* error);
+
+/// The difficulty ComputeRunMetrics gives each run (DifficultyConfig{} on `paths`' shortest
+/// path; an empty path where there is none), memoised per geometry (name + GeometryHash) like
+/// the path: in a suite every planner and trial on one world shares one computation.
+class DifficultyCache {
+ public:
+  explicit DifficultyCache(const ShortestPathCache& paths) : paths_(paths) {}
+
+  /// The value; entries are never removed, so the reference stays valid.
+  const Difficulty& Get(const sim::Scenario& scenario) const;
+
+ private:
+  const ShortestPathCache& paths_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::pair<std::string, std::uint64_t>, Difficulty> entries_;
+};
 
 /// run.json's "difficulty" block; non-finite values are written as null.
 nlohmann::json ToJson(const Difficulty& difficulty);

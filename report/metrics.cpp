@@ -63,7 +63,7 @@ double PeakRssMb() {
 }
 
 RunMetrics ComputeRunMetrics(const sim::Scenario& scenario, const sim::RunRecord& record,
-                             const ShortestPathCache* cache) {
+                             const ShortestPathCache* cache, const DifficultyCache* difficulty) {
   RunMetrics m;
   m.time_s = record.sim_time_s;
   m.collisions = record.contacts.count;
@@ -103,8 +103,9 @@ RunMetrics ComputeRunMetrics(const sim::Scenario& scenario, const sim::RunRecord
   } else {
     m.min_clearance_m = kInf;
     int in_danger = 0;
+    std::size_t nearest = 0;
     for (const sim::TrajectorySample& s : tr) {
-      const double c = field.ToFootprint(s.truth);
+      const double c = field.ToFootprint(s.truth, &nearest);
       m.min_clearance_m = std::min(m.min_clearance_m, c);
       if (c <= record.danger_distance_m) ++in_danger;
     }
@@ -172,9 +173,13 @@ RunMetrics ComputeRunMetrics(const sim::Scenario& scenario, const sim::RunRecord
   const double top_speed = scenario.robot.wheel_max_speed * g.wheel_radius;
   m.optimal_time_s = top_speed > 0.0 ? m.shortest_path_to_tolerance_m / top_speed : kInf;
   m.barn_score = BarnScore(success, m.time_s, m.optimal_time_s);
-  // Fails only where the shortest path failed too (bad bounds); the means then stay NaN.
-  ComputeDifficulty(scenario, have_path ? reference.points : std::vector<Vec2>{}, path_config,
-                    DifficultyConfig{}, &m.difficulty, nullptr);
+  if (difficulty && cache) {
+    m.difficulty = difficulty->Get(scenario);
+  } else {
+    // Fails only where the shortest path failed too (bad bounds); the means then stay NaN.
+    ComputeDifficulty(scenario, have_path ? reference.points : std::vector<Vec2>{}, path_config,
+                      DifficultyConfig{}, &m.difficulty, nullptr);
+  }
   return m;
 }
 

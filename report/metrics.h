@@ -146,9 +146,11 @@ struct CpuMetrics {
 /// success or when t_opt is not finite and > 0.
 double BarnScore(bool success, double time_s, double optimal_time_s);
 
-/// Metrics of one run. `cache` (optional) memoises the shortest path across trials.
+/// Metrics of one run. `cache` (optional) memoises the shortest path across trials, and
+/// `difficulty` (optional, built over the same `cache`) the world's difficulty.
 RunMetrics ComputeRunMetrics(const sim::Scenario& scenario, const sim::RunRecord& record,
-                             const ShortestPathCache* cache = nullptr);
+                             const ShortestPathCache* cache = nullptr,
+                             const DifficultyCache* difficulty = nullptr);
 
 CpuMetrics ComputeCpuMetrics(const sim::Scenario& scenario, const sim::RunRecord& record);
 

@@ -1,6 +1,7 @@
 #include "report/shortest_path.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -20,17 +21,23 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+double PointSegmentDistanceSquared(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
+  return (p - (a + t * ab)).squaredNorm();
 }
 
-// 0 when the segments cross or touch; touching and collinear overlap come out as 0 through
-// the endpoint distances, so only proper crossings need the orientation test.
-double SegmentSegmentDistance(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
+double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  return std::sqrt(PointSegmentDistanceSquared(p, a, b));
+}
+
+// Squared: 0 when the segments cross or touch; touching and collinear overlap come out as 0
+// through the endpoint distances, so only proper crossings need the orientation test. Callers
+// take one square root of the smallest (sqrt is monotone and correctly rounded, so the same
+// bits as the smallest of the roots).
+double SegmentSegmentDistanceSquared(const Vec2& p1, const Vec2& p2, const Vec2& q1, const Vec2& q2) {
   const double d1 = Cross(q2 - q1, p1 - q1);
   const double d2 = Cross(q2 - q1, p2 - q1);
   const double d3 = Cross(p2 - p1, q1 - p1);
@@ -39,22 +46,26 @@ double SegmentSegmentDistance(const Vec2& p1, const Vec2& p2, const Vec2& q1, co
       ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) {
     return 0.0;
   }
-  return std::min({PointSegmentDistance(p1, q1, q2), PointSegmentDistance(p2, q1, q2),
-                   PointSegmentDistance(q1, p1, p2), PointSegmentDistance(q2, p1, p2)});
+  return std::min({PointSegmentDistanceSquared(p1, q1, q2), PointSegmentDistanceSquared(p2, q1, q2),
+                   PointSegmentDistanceSquared(q1, p1, p2), PointSegmentDistanceSquared(q2, p1, p2)});
 }
 
 // Convex polygon of either winding; the boundary counts as inside.
-bool InsideConvex(const std::vector<Vec2>& poly, const Vec2& p) {
+bool InsideConvex(const Vec2* poly, std::size_t n, const Vec2& p) {
   bool any_pos = false, any_neg = false;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % poly.size()];
+    const Vec2& b = poly[(i + 1) % n];
     const double c = Cross(b - a, p - a);
     any_pos = any_pos || c > 0.0;
     any_neg = any_neg || c < 0.0;
     if (any_pos && any_neg) return false;
   }
   return true;
+}
+
+bool InsideConvex(const std::vector<Vec2>& poly, const Vec2& p) {
+  return InsideConvex(poly.data(), poly.size(), p);
 }
 
 // Every obstacle becomes convex polygons and capsules (segment + radius: wall pieces, circles).
@@ -115,28 +126,28 @@ double PointShapeDistance(const Shape& s, const Vec2& p) {
   return d;
 }
 
-// Distance between a convex polygon (the footprint) and a shape: 0 on overlap.
-double PolygonShapeDistance(const std::vector<Vec2>& f, const Shape& s) {
-  const std::size_t n = f.size();
+// Distance between a convex polygon (the footprint, n vertices) and a shape: 0 on overlap.
+double PolygonShapeDistance(const Vec2* f, std::size_t n, const Shape& s) {
   if (!s.is_polygon) {
-    if (InsideConvex(f, s.a)) return 0.0;
-    double d = kInf;
+    if (InsideConvex(f, n, s.a)) return 0.0;
+    double d2 = kInf;
     for (std::size_t i = 0; i < n; ++i) {
-      d = std::min(d, SegmentSegmentDistance(f[i], f[(i + 1) % n], s.a, s.b));
+      d2 = std::min(d2, SegmentSegmentDistanceSquared(f[i], f[(i + 1) % n], s.a, s.b));
     }
-    return std::max(0.0, d - s.radius);
+    return std::max(0.0, std::sqrt(d2) - s.radius);
   }
-  if ((s.poly.size() >= 3 && InsideConvex(s.poly, f[0])) || InsideConvex(f, s.poly[0])) {
+  if ((s.poly.size() >= 3 && InsideConvex(s.poly, f[0])) || InsideConvex(f, n, s.poly[0])) {
     return 0.0;
   }
-  double d = kInf;
+  double d2 = kInf;
   const std::size_t m = s.poly.size();
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < m; ++j) {
-      d = std::min(d, SegmentSegmentDistance(f[i], f[(i + 1) % n], s.poly[j], s.poly[(j + 1) % m]));
+      d2 = std::min(d2, SegmentSegmentDistanceSquared(f[i], f[(i + 1) % n], s.poly[j],
+                                                      s.poly[(j + 1) % m]));
     }
   }
-  return d;
+  return std::sqrt(d2);
 }
 
 // Lower bound on the distance between two axis-aligned boxes.
@@ -144,6 +155,16 @@ double BoxGap(const Vec2& alo, const Vec2& ahi, const Vec2& blo, const Vec2& bhi
   const double gx = std::max({0.0, blo.x() - ahi.x(), alo.x() - bhi.x()});
   const double gy = std::max({0.0, blo.y() - ahi.y(), alo.y() - bhi.y()});
   return std::hypot(gx, gy);
+}
+
+// True when the boxes are surely farther apart than `best` (> 0): the squared gap against
+// best^2 with a relative margin far above the rounding of either side, so a shape that could
+// still be nearest is never skipped and the minimum stays the same bits. Saves BoxGap's hypot.
+bool BoxesFartherThan(const Vec2& alo, const Vec2& ahi, const Vec2& blo, const Vec2& bhi,
+                      double best) {
+  const double gx = std::max({0.0, blo.x() - ahi.x(), alo.x() - bhi.x()});
+  const double gy = std::max({0.0, blo.y() - ahi.y(), alo.y() - bhi.y()});
+  return gx * gx + gy * gy > best * best * (1.0 + 1e-9);
 }
 
 double DistanceToShapes(const std::vector<Shape>& shapes, const Vec2& p) {
@@ -368,18 +389,38 @@ ObstacleDistance::~ObstacleDistance() = default;
 double ObstacleDistance::ToPoint(const Vec2& p) const { return DistanceToShapes(impl_->shapes, p); }
 
 double ObstacleDistance::ToFootprint(const Pose2& pose) const {
-  std::vector<Vec2> body = impl_->body;
+  std::size_t hint = 0;
+  return ToFootprint(pose, &hint);
+}
+
+double ObstacleDistance::ToFootprint(const Pose2& pose, std::size_t* hint) const {
+  const std::vector<Shape>& shapes = impl_->shapes;
+  // BodyPolygon has at most 8 vertices (Box2D's polygon limit).
+  std::array<Vec2, 8> body;
+  const std::size_t n = std::min(body.size(), impl_->body.size());
   Vec2 lo(kInf, kInf), hi(-kInf, -kInf);
-  for (Vec2& q : body) {
-    q = planners::ToParent(pose, q);
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
+  for (std::size_t i = 0; i < n; ++i) {
+    body[i] = planners::ToParent(pose, impl_->body[i]);
+    lo = lo.cwiseMin(body[i]);
+    hi = hi.cwiseMax(body[i]);
   }
-  double best = kInf;
-  for (const Shape& s : impl_->shapes) {
-    if (BoxGap(lo, hi, s.lo, s.hi) >= best) continue;
-    best = std::min(best, PolygonShapeDistance(body, s));
+  if (shapes.empty()) return kInf;
+  // The last nearest shape first: along a trajectory it is usually nearest again, so the box
+  // test below skips almost every other shape. The minimum does not depend on the order.
+  std::size_t first = *hint < shapes.size() ? *hint : 0;
+  double best = PolygonShapeDistance(body.data(), n, shapes[first]);
+  std::size_t nearest = first;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    if (k == first) continue;
+    const Shape& s = shapes[k];
+    if (BoxesFartherThan(lo, hi, s.lo, s.hi, best)) continue;
+    const double d = PolygonShapeDistance(body.data(), n, s);
+    if (d < best) {
+      best = d;
+      nearest = k;
+    }
   }
+  *hint = nearest;
   return best;
 }
 

@@ -43,6 +43,9 @@ class ObstacleDistance {
   double ToPoint(const Vec2& p) const;
   /// As FootprintClearance, metres.
   double ToFootprint(const Pose2& pose) const;
+  /// The same value; `*hint` (in: a shape to try first, out: the nearest one) makes a run of
+  /// nearby poses, as a trajectory's samples, cheap.
+  double ToFootprint(const Pose2& pose, std::size_t* hint) const;
 
  private:
   struct Impl;

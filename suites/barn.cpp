@@ -41,20 +41,22 @@ bool Check(bool ok, const char* key, double value, const std::string& allowed, s
 
 // Filled cells among the 8 neighbours; beyond the side columns counts as filled (the arena's
 // walls go on), beyond the first and last rows as empty (the open start and goal areas).
-int FilledNeighbours(const BarnGrid& g, int i, int j) {
-  int count = 0;
-  for (int dj = -1; dj <= 1; ++dj) {
-    for (int di = -1; di <= 1; ++di) {
-      if (di == 0 && dj == 0) continue;
-      const int a = i + di, b = j + dj;
-      if (a < 0 || a >= g.columns) {
-        ++count;  // corners beyond a first or last row included, as BARN counts them
-      } else if (b >= 0 && b < g.rows) {
-        count += g.Filled(a, b) ? 1 : 0;
-      }
+// The grid with a one-cell border: filled beyond the side columns (also where that is beyond a
+// first or last row, as BARN counts those corners), empty beyond the first and last rows, so
+// every cell's 8 neighbours are plain reads.
+std::vector<unsigned char> Padded(const BarnGrid& g) {
+  const int w = g.columns + 2, h = g.rows + 2;
+  std::vector<unsigned char> pad(std::size_t(w) * h, 0);
+  for (int b = 0; b < h; ++b) {
+    pad[std::size_t(b) * w] = 1;
+    pad[std::size_t(b) * w + w - 1] = 1;
+  }
+  for (int j = 0; j < g.rows; ++j) {
+    for (int i = 0; i < g.columns; ++i) {
+      pad[std::size_t(j + 1) * w + i + 1] = g.Filled(i, j) ? 1 : 0;
     }
   }
-  return count;
+  return pad;
 }
 
 // A filled cell with all 8 neighbours filled inside the grid cannot be reached; BARN leaves it
@@ -149,9 +151,14 @@ bool BarnParams::Validate(std::string* error) const {
 
 BarnGrid SmoothBarnGrid(const BarnGrid& grid) {
   BarnGrid out = grid;
+  const std::vector<unsigned char> pad = Padded(grid);
+  const std::size_t w = std::size_t(grid.columns) + 2;
   for (int j = 0; j < grid.rows; ++j) {
     for (int i = 0; i < grid.columns; ++i) {
-      const int n = FilledNeighbours(grid, i, j);
+      const unsigned char* up = &pad[std::size_t(j) * w + i];
+      const unsigned char* mid = up + w;
+      const unsigned char* down = mid + w;
+      const int n = up[0] + up[1] + up[2] + mid[0] + mid[2] + down[0] + down[1] + down[2];
       unsigned char& cell = out.filled[std::size_t(j) * grid.columns + i];
       if (n >= 5) cell = 1;
       if (n <= 1) cell = 0;
@@ -166,16 +173,22 @@ int BarnRobotCells(double half_width, double cell) {
 
 bool BarnGridPassable(const BarnGrid& g, int k) {
   const int cols = g.columns, rows = g.rows;
-  std::vector<unsigned char> free(std::size_t(cols) * rows, 0);
+  // Filled cells per window from a summed-area table (sum[j][i]: cells below row j, left of i).
+  const std::size_t sw = std::size_t(cols) + 1;
+  std::vector<int> sum(sw * (std::size_t(rows) + 1), 0);
   for (int j = 0; j < rows; ++j) {
     for (int i = 0; i < cols; ++i) {
-      bool ok = true;
-      for (int b = std::max(0, j - k); b <= std::min(rows - 1, j + k) && ok; ++b) {
-        for (int a = std::max(0, i - k); a <= std::min(cols - 1, i + k) && ok; ++a) {
-          ok = !g.Filled(a, b);
-        }
-      }
-      free[std::size_t(j) * cols + i] = ok ? 1 : 0;
+      sum[(j + 1) * sw + i + 1] = sum[j * sw + i + 1] + sum[(j + 1) * sw + i] - sum[j * sw + i] +
+                                  (g.Filled(i, j) ? 1 : 0);
+    }
+  }
+  std::vector<unsigned char> free(std::size_t(cols) * rows, 0);
+  for (int j = 0; j < rows; ++j) {
+    const std::size_t b0 = std::size_t(std::max(0, j - k)), b1 = std::size_t(std::min(rows - 1, j + k)) + 1;
+    for (int i = 0; i < cols; ++i) {
+      const std::size_t a0 = std::size_t(std::max(0, i - k)), a1 = std::size_t(std::min(cols - 1, i + k)) + 1;
+      const int filled = sum[b1 * sw + a1] - sum[b0 * sw + a1] - sum[b1 * sw + a0] + sum[b0 * sw + a0];
+      free[std::size_t(j) * cols + i] = filled == 0 ? 1 : 0;
     }
   }
   // Flood fill from every free cell of the first row (the start area is open along it).

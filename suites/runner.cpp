@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -101,8 +102,41 @@ void JitterMover(sim::MovingObstacle& m, const SuiteVariation& v, sim::Rng& rng)
 
 // `params_at`: family parameters to use instead of the trial's draws (CheckSuite's range
 // ends), with `what` saying so in messages; nullptr for the trial's own draws.
+// The last few family worlds built, so that trials sharing a world (seeds_per_world > 1) build
+// it once. A world is a pure function of (entry, world index), so sharing changes no byte.
+class WorldMemo {
+ public:
+  bool Find(std::size_t index, int world, sim::Scenario* out) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const Entry& e : entries_) {
+      if (e.index == index && e.world == world) {
+        *out = e.scenario;
+        return true;
+      }
+    }
+    return false;
+  }
+  void Put(std::size_t index, int world, const sim::Scenario& scenario) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    entries_.push_back({index, world, scenario});
+    if (entries_.size() > kCapacity) entries_.pop_front();
+  }
+
+ private:
+  // Jobs run in trial order within a scenario, so a world's trials are built close together.
+  static constexpr std::size_t kCapacity = 16;
+  struct Entry {
+    std::size_t index;
+    int world;
+    sim::Scenario scenario;
+  };
+  mutable std::mutex mutex_;
+  std::deque<Entry> entries_;
+};
+
 bool Build(const Suite& suite, std::size_t index, int trial, const FamilyValues* params_at,
-           const std::string& what, SuiteInstance* inst, std::string* error) {
+           const std::string& what, SuiteInstance* inst, std::string* error,
+           WorldMemo* memo = nullptr) {
   const SuiteScenario& entry = suite.scenarios[index];
   const std::string where = entry.where + ": scenario '" + entry.name + "' trial " +
                             std::to_string(trial) + what + ": ";
@@ -115,14 +149,20 @@ bool Build(const Suite& suite, std::size_t index, int trial, const FamilyValues*
     std::vector<FamilyParamInfo> infos;
     if (!FamilyParams(entry.family, &infos, &why)) return Fail(error, where + why);
     // Parameters first, then the layout seed from the same stream, so adding a parameter
-    // range changes the layouts only of the entries that have it.
-    sim::Rng rng(StreamOf(inst->seed, sim::Stream::kScenarioFamily));
-    FamilyValues params = DrawParams(entry, trial, rng, infos);
-    if (params_at) {
-      for (const auto& [name, value] : *params_at) params[name] = value;
-    }
-    if (!BuildFamily(entry.family, params, rng.NextU64(), &base, &why)) {
-      return Fail(error, where + why);
+    // range changes the layouts only of the entries that have it. Drawn for the trial's world:
+    // with seeds_per_world 1 that is the trial itself (world seed = run seed).
+    const int world = trial / std::max(1, entry.seeds_per_world);
+    const bool shared = memo && !params_at && entry.seeds_per_world > 1;
+    if (!shared || !memo->Find(index, world, &base)) {
+      sim::Rng rng(StreamOf(TrialSeed(suite.seed, entry.name, world), sim::Stream::kScenarioFamily));
+      FamilyValues params = DrawParams(entry, world, rng, infos);
+      if (params_at) {
+        for (const auto& [name, value] : *params_at) params[name] = value;
+      }
+      if (!BuildFamily(entry.family, params, rng.NextU64(), &base, &why)) {
+        return Fail(error, where + why);
+      }
+      if (shared) memo->Put(index, world, base);
     }
   } else {
     base = entry.loaded;
@@ -455,6 +495,8 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
   std::atomic<bool> failed{false};
   std::string failure;
   const report::ShortestPathCache cache;
+  const report::DifficultyCache difficulties(cache);
+  WorldMemo worlds;
   if (options.on_progress) options.on_progress(progress);
 
   auto worker = [&]() {
@@ -479,7 +521,7 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
         io_ok = false;
       } else {
         SuiteInstance inst;
-        if (!BuildInstance(suite, job.scenario_index, job.trial, &inst, &why)) {
+        if (!Build(suite, job.scenario_index, job.trial, nullptr, "", &inst, &why, &worlds)) {
           // Only draws past CheckSuite's can fail here: the run is an error, the suite goes on.
           text = ErrorRunJson(planner, job.scenario, job.trial, inst.seed, "instance: " + why);
         } else {
@@ -495,7 +537,7 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
             if (planner.recovery) inst.scenario.recovery.mode = *planner.recovery;
             const sim::RunRecord rec =
                 sim::RunEpisode(inst.scenario, planner.planner, planner.params, inst.seed, ro);
-            const report::RunMetrics metrics = report::ComputeRunMetrics(inst.scenario, rec, &cache);
+            const report::RunMetrics metrics = report::ComputeRunMetrics(inst.scenario, rec, &cache, &difficulties);
             const report::CpuMetrics cpu = report::ComputeCpuMetrics(inst.scenario, rec);
             outcome = sim::ToString(rec.outcome);
             json j = report::RunToJson(inst.scenario, rec, metrics, &cpu);
@@ -568,6 +610,8 @@ std::string SuiteFingerprint(const Suite& suite, const std::string& binary) {
     json j;
     j["name"] = e.name;
     j["trials"] = e.trials;
+    // Only when set, so fingerprints of suites without it stay as they were.
+    if (e.seeds_per_world != 1) j["seeds_per_world"] = e.seeds_per_world;
     if (e.family.empty()) {
       // The file's name, not its path (which depends on the folder the suite is run from),
       // and its content as loaded, every key written out: an edited file is a new suite.

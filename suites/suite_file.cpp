@@ -101,8 +101,9 @@ struct Reader {
   }
 
   bool ParseScenario(const YAML::Node& n, const std::string& key, int default_trials,
-                     SuiteScenario* s) {
-    if (!yaml::CheckMap(source, n, key, {"file", "family", "name", "params", "set", "trials"},
+                     int default_seeds_per_world, SuiteScenario* s) {
+    if (!yaml::CheckMap(source, n, key,
+                        {"file", "family", "name", "params", "seeds_per_world", "set", "trials"},
                         error)) {
       return false;
     }
@@ -120,6 +121,19 @@ struct Reader {
       s->trials = static_cast<int>(t);
     }
     if (n["set"] && !ParseSettings(n["set"], key + ".set", &s->settings)) return false;
+    s->seeds_per_world = has_family ? default_seeds_per_world : 1;
+    if (n["seeds_per_world"]) {
+      if (has_file) {
+        return Fail(error, Err(n["seeds_per_world"], key + ".seeds_per_world",
+                               "only family entries take seeds_per_world (a file is one world)"));
+      }
+      std::int64_t k = 0;
+      if (!yaml::GetInt(source, n["seeds_per_world"], key + ".seeds_per_world", 1, 100000, &k,
+                        error)) {
+        return false;
+      }
+      s->seeds_per_world = static_cast<int>(k);
+    }
     if (has_file) {
       if (n["params"]) {
         return Fail(error, Err(n["params"], key + ".params",
@@ -275,7 +289,8 @@ struct Reader {
 
   bool ParseSuite(const YAML::Node& root, Suite* suite) {
     if (!yaml::CheckMap(source, root, "",
-                        {"name", "seed", "trials", "wall_budget_s", "scenarios", "planners", "vary"},
+                        {"name", "seed", "trials", "seeds_per_world", "wall_budget_s", "scenarios",
+                         "planners", "vary"},
                         error)) {
       return false;
     }
@@ -298,6 +313,13 @@ struct Reader {
       if (!yaml::GetInt(source, root["trials"], "trials", 1, 100000, &t, error)) return false;
       suite->trials = static_cast<int>(t);
     }
+    if (root["seeds_per_world"]) {
+      std::int64_t k = 0;
+      if (!yaml::GetInt(source, root["seeds_per_world"], "seeds_per_world", 1, 100000, &k, error)) {
+        return false;
+      }
+      suite->seeds_per_world = static_cast<int>(k);
+    }
     if (root["wall_budget_s"]) {
       if (!yaml::GetNumber(source, root["wall_budget_s"], "wall_budget_s", &suite->wall_budget_s,
                            error)) {
@@ -318,7 +340,7 @@ struct Reader {
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       SuiteScenario s;
       const std::string key = "scenarios[" + std::to_string(i) + "]";
-      if (!ParseScenario(scenarios[i], key, suite->trials, &s)) return false;
+      if (!ParseScenario(scenarios[i], key, suite->trials, suite->seeds_per_world, &s)) return false;
       if (!names.insert(s.name).second) {
         return Fail(error, Err(scenarios[i], key + ".name",
                                "scenario name '" + s.name + "' used twice (give a 'name')"));

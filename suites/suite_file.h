@@ -50,6 +50,10 @@ struct SuiteScenario {
   std::vector<std::pair<std::string, std::string>> settings;
   /// Trials of this scenario (the suite's `trials` unless the entry sets its own).
   int trials = 0;
+  /// Family entries: trials in consecutive groups of this many share one world (the family's
+  /// parameters and layout, drawn for group trial / seeds_per_world); each trial keeps its own
+  /// run seed (noise) and jitter. 1: a world per trial. The suite's unless the entry sets it.
+  int seeds_per_world = 1;
   /// The loaded file (file entries only), before settings.
   sim::Scenario loaded;
 };
@@ -101,6 +105,8 @@ struct Suite {
   std::uint64_t seed = 1;
   /// Trials per scenario unless a scenario entry says otherwise.
   int trials = 10;
+  /// SuiteScenario::seeds_per_world unless a family entry says otherwise.
+  int seeds_per_world = 1;
   /// Wall-clock budget per run, s (sim::RunOptions::wall_budget_s); over it the run is an
   /// "error" and the suite goes on. 0: none.
   double wall_budget_s = kDefaultWallBudgetS;

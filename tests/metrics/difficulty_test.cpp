@@ -139,6 +139,16 @@ TEST(Difficulty, OnTheShortestPathOfTheScenario) {
   ASSERT_TRUE(ComputeScenarioDifficulty(Corridor(), DifficultyConfig{}, &cache, &c, &error));
   EXPECT_EQ(c.average_visibility_m, d.average_visibility_m);
   EXPECT_EQ(cache.size(), 1u);
+  // The per-world memo of a suite gives them too, and one path for both.
+  const DifficultyCache memo(cache);
+  const Difficulty& m = memo.Get(Corridor());
+  EXPECT_EQ(&m, &memo.Get(Corridor()));
+  EXPECT_EQ(m.samples, 101);
+  EXPECT_EQ(m.average_visibility_m, d.average_visibility_m);
+  EXPECT_EQ(m.distance_to_closest_obstacle_m, d.distance_to_closest_obstacle_m);
+  EXPECT_EQ(m.dispersion, d.dispersion);
+  EXPECT_EQ(m.characteristic_dimension_m, d.characteristic_dimension_m);
+  EXPECT_EQ(cache.size(), 1u);
 }
 
 TEST(Difficulty, BadConfigIsAnError) {

@@ -113,6 +113,36 @@ TEST(FootprintClearance, BodyPolygonAtPose) {
   EXPECT_EQ(field.ToPoint(Vec2(0, 0)), DistanceToObstacles(k, Vec2(0, 0)));
 }
 
+// The hint only orders the search: for any hint the value is, to the bit, the smallest of the
+// one-obstacle clearances, and the hint comes back as the nearest obstacle's index.
+TEST(FootprintClearance, HintChangesNothingButTheOrder) {
+  Scenario s = World({-10, -10}, {10, 10}, {0, 0}, {1, 0});
+  s.world.obstacles = {Box{Vec2(3, 0), Vec2(1, 1), 0.3}, Circle{Vec2(0, 2.5), 0.4},
+                       Polygon{{Vec2(-3, -1), Vec2(-2, -1.5), Vec2(-2.2, 0.5)}},
+                       Circle{Vec2(1.5, -2.2), 0.25}, Box{Vec2(-1, 3.5), Vec2(2, 0.5), -0.7}};
+  const ObstacleDistance field(s);
+  for (int k = 0; k < 40; ++k) {
+    const Pose2 pose{-1.2 + 0.07 * k, 0.5 * std::sin(0.3 * k), 0.2 * k};
+    double brute = std::numeric_limits<double>::infinity();
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < s.world.obstacles.size(); ++i) {
+      Scenario one = s;
+      one.world.obstacles = {s.world.obstacles[i]};
+      const double d = FootprintClearance(one, pose);
+      if (d < brute) {
+        brute = d;
+        nearest = i;
+      }
+    }
+    for (const std::size_t start : {std::size_t{0}, std::size_t{2}, std::size_t{4}, std::size_t{99}}) {
+      std::size_t hint = start;
+      EXPECT_EQ(field.ToFootprint(pose, &hint), brute) << k << " " << start;
+      EXPECT_EQ(hint, nearest) << k << " " << start;
+    }
+    EXPECT_EQ(field.ToFootprint(pose), brute);
+  }
+}
+
 TEST(ShortestPath, EmptyWorldIsTheStraightLine) {
   const Scenario s = World({-1, -1}, {11, 7}, {0, 0}, {10, 5});
   std::string error;

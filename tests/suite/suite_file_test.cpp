@@ -102,6 +102,43 @@ struct BadSuite {
   std::string fragment;
 };
 
+// seeds_per_world k: trials 0..k-1 share the family's world (layout and parameters), each
+// with its own run seed; trial k starts the next world. k = 1 is a world per trial, as before.
+TEST(SuiteIo, SeedsPerWorldShareTheLayoutNotTheRunSeed) {
+  const std::string text = "seed: 7\ntrials: 5\nseeds_per_world: 2\nscenarios:\n"
+                           "  - {family: barn, params: {fill: 0.2, smoothing: 3}}\n"
+                           "  - {family: clutter, name: c1, seeds_per_world: 1}\n"
+                           "planners: [dep]\n";
+  Suite s;
+  std::string error;
+  ASSERT_TRUE(LoadSuiteString(text, "t.yaml", kScenarios, &s, &error)) << error;
+  ASSERT_EQ(s.scenarios[0].seeds_per_world, 2);
+  ASSERT_EQ(s.scenarios[1].seeds_per_world, 1);
+  std::vector<SuiteInstance> barn(5);
+  for (int t = 0; t < 5; ++t) ASSERT_TRUE(BuildInstance(s, 0, t, &barn[t], &error)) << error;
+  auto layout = [](const SuiteInstance& i) {
+    sim::Scenario copy = i.scenario;
+    copy.seed = 0;  // the run seed, which differs by design
+    return sim::WriteScenarioYaml(copy);
+  };
+  EXPECT_EQ(layout(barn[0]), layout(barn[1]));
+  EXPECT_EQ(layout(barn[2]), layout(barn[3]));
+  EXPECT_NE(layout(barn[1]), layout(barn[2]));
+  EXPECT_NE(layout(barn[3]), layout(barn[4]));
+  EXPECT_NE(barn[0].seed, barn[1].seed);
+  EXPECT_EQ(barn[1].seed, TrialSeed(7, "barn", 1));
+  // World w of k = 2 is world w of k = 1 (trial w): the first trial of each group is unchanged.
+  Suite one = s;
+  one.scenarios[0].seeds_per_world = 1;
+  SuiteInstance w1;
+  ASSERT_TRUE(BuildInstance(one, 0, 1, &w1, &error)) << error;
+  EXPECT_EQ(layout(w1), layout(barn[2]));
+  ASSERT_TRUE(BuildInstance(one, 0, 2, &w1, &error)) << error;
+  EXPECT_EQ(layout(w1), layout(barn[4]));
+  // A file entry cannot take it, a family entry inherits the suite's.
+  EXPECT_NE(SuiteFingerprint(s, "x"), SuiteFingerprint(one, "x"));
+}
+
 TEST(SuiteIo, BadSuitesAreRejectedWithLineAndColumn) {
   const std::string planners = "planners: [dep]\n";
   const std::string scen = "scenarios: [{family: u_shape}]\n";
@@ -132,6 +169,12 @@ TEST(SuiteIo, BadSuitesAreRejectedWithLineAndColumn) {
       {"scenarios: [{family: u_shape}, {family: u_shape}]\n" + planners,
        "t.yaml:1:32: scenarios[1].name: scenario name 'u_shape' used twice"},
       {"scenarios: [{family: u_shape, file: x.yaml}]\n" + planners, "give exactly one of 'file'"},
+      {"seeds_per_world: 0\n" + scen + planners,
+       "t.yaml:1:18: seeds_per_world: expected a whole number in [1, 100000], got 0"},
+      {"scenarios: [{family: u_shape, seeds_per_world: 2.5}]\n" + planners,
+       "scenarios[0].seeds_per_world: expected a whole number"},
+      {"scenarios: [{file: ../u_shape.yaml, seeds_per_world: 2}]\n" + planners,
+       "t.yaml:1:54: scenarios[0].seeds_per_world: only family entries take seeds_per_world"},
       {"scenarios: []\n" + planners, "scenarios: expected a non-empty list"},
       {scen, "planners: expected a non-empty list"},
       {scen + planners + "vary: {start: {x: -0.1}}\n", "vary.start.x: must be >= 0"},
