@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planners/error.h"
+
 namespace depbench::planners {
 namespace {
 
@@ -29,11 +31,6 @@ std::string Number(double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
-}
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
 }
 
 }  // namespace

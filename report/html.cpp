@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "planners/error.h"
 #include "report/atomic_file.h"
 
 namespace depbench::report {
@@ -14,10 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 // Appends pieces one by one: "lit" + std::string chains trip GCC 12's false -Wrestrict.
 void Cat(std::string& out, std::initializer_list<std::string_view> parts) {

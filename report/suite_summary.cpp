@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 
+#include "planners/error.h"
 #include "report/atomic_file.h"
 #include "report/difficulty.h"
 #include "report/metrics.h"
@@ -20,10 +21,7 @@ using nlohmann::json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 // A number from run.json; null and absent read as NaN (JSON has no infinity).
 double Get(const json& j, const char* a, const char* b = nullptr, const char* c = nullptr) {

@@ -8,15 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "planners/error.h"
+
 namespace depbench::sim {
 namespace {
 
+using planners::Fail;
 using planners::Vec2;
-
-bool Fail(std::string* error, const std::string& message) {
-  if (error) *error = message;
-  return false;
-}
 
 std::string Num(double v) {
   std::ostringstream s;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planners/error.h"
 #include "planners/registry.h"
 #include "sim/internal/mover_keys.h"
 #include "sim/internal/scenario_keys.h"
@@ -47,10 +48,7 @@ std::string Idx(const std::string& path, std::size_t i) {
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 bool CheckFinite(const Vec2& v, const std::string& path, std::string* error) {
   if (planners::IsFinite(v)) return true;

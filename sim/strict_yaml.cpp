@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "planners/config.h"
+#include "planners/error.h"
 
 namespace depbench::sim::yaml {
 namespace {
@@ -38,10 +39,7 @@ YAML::Mark MakeMark(int line, int column) {
   throw Refusal{{mark, std::move(message)}};
 }
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 std::string SizeText(std::size_t bytes) {
   if (bytes % (1024u * 1024u) == 0) return std::to_string(bytes / (1024u * 1024u)) + " MiB";

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "planners/error.h"
 #include "report/shortest_path.h"
 #include "sim/rng.h"
 
@@ -28,10 +29,7 @@ std::string Num(double v) {
   return s.str();
 }
 
-bool Fail(std::string* error, const std::string& message) {
-  if (error) *error = message;
-  return false;
-}
+using planners::Fail;
 
 bool Check(bool ok, const char* key, double value, const std::string& allowed, std::string* error) {
   if (ok) return true;

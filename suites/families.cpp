@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "planners/error.h"
 #include "report/shortest_path.h"
 #include "sim/rng.h"
 
@@ -25,10 +26,7 @@ std::string Num(double v) {
   return s.str();
 }
 
-bool Fail(std::string* error, const std::string& message) {
-  if (error) *error = message;
-  return false;
-}
+using planners::Fail;
 
 // "family.key: value is wrong (allowed ...)".
 bool Check(bool ok, const char* family, const char* key, double value, const char* allowed,

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "planners/error.h"
 #include "report/suite_summary.h"
 #include "sim/strict_yaml.h"
 
@@ -16,10 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 bool ParseBaseline(const YAML::Node& root, const std::string& source, Baseline* out,
                    std::string* error) {

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planners/error.h"
 #include "report/atomic_file.h"
 #include "sim/strict_yaml.h"
 #include "suites/runner.h"
@@ -17,10 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 MergeStatus Refuse(std::string* error, std::string message) {
   Fail(error, std::move(message));

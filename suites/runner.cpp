@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planners/error.h"
 #include "report/atomic_file.h"
 #include "report/metrics.h"
 #include "report/run_json.h"
@@ -32,10 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 std::uint64_t Fnv1a64(const std::string& s) {
   std::uint64_t h = 0xcbf29ce484222325ull;

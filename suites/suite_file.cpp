@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "planners/error.h"
 #include "planners/registry.h"
 #include "suites/families.h"
 #include "sim/strict_yaml.h"
@@ -18,10 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 struct Reader {
   std::string source;

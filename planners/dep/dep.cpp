@@ -7,14 +7,10 @@
 #include <numbers>
 
 #include "planners/dep/dep_steps.h"
+#include "planners/error.h"
 
 namespace depbench::planners {
 namespace {
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 using F = FieldSource;
 constexpr double kPi = std::numbers::pi;

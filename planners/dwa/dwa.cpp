@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planners/dwa/dwa_steps.h"
+#include "planners/error.h"
 #include "planners/scan_points.h"
 
 namespace depbench::planners {
@@ -35,11 +36,6 @@ const std::array<Field<DwaConfig>, 10> kDwaFields = {{
     DoubleField<DwaConfig, &DwaConfig::footprint_padding>("footprint_padding", "m", 0.0, 1.0,
         F::kOurs, "the footprint grows by this on every side for the clearance"),
 }};
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 // The window's period, seconds: the time since the last plan (the command is held that
 // long), within [control period, kMaxPeriod]. Longer gaps (a paused run) would make the

@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "planners/error.h"
 #include "planners/ftg/ftg_steps.h"
 #include "planners/scan_points.h"
 
@@ -34,11 +35,6 @@ const std::array<Field<FtgConfig>, 7> kFtgFields = {{
     DoubleField<FtgConfig, &FtgConfig::align_angle>("align_angle", "rad", 0.01, kPi, F::kOurs,
         "turning on the spot ends once the target is this close to the heading"),
 }};
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "planners/error.h"
 #include "planners/footprint.h"
 
 namespace depbench::planners::recovery {
@@ -29,11 +30,6 @@ constexpr double kLookAhead = 0.25;
 // Forward clearance that counts in choosing a heading, metres (beyond it every heading is
 // equally open).
 constexpr double kOpenEnough = 3.0;
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 bool In(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 

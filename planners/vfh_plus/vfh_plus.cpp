@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "planners/error.h"
 #include "planners/scan_points.h"
 #include "planners/vfh_plus/vfh_plus_steps.h"
 
@@ -42,11 +43,6 @@ const std::array<Field<VfhPlusConfig>, 13> kVfhPlusFields = {{
     DoubleField<VfhPlusConfig, &VfhPlusConfig::align_angle>("align_angle", "rad", 0.01, kPi,
         F::kOurs, "turning on the spot ends once the target is this close to the heading"),
 }};
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
 

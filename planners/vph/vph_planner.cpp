@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "planners/error.h"
 #include "planners/vph/vph.h"
 #include "planners/vph/vph_steps.h"
 
@@ -16,11 +17,6 @@ namespace {
 constexpr double kMinTargetDistance = 0.1;
 // Range of a beam a front LiDAR does not see: nothing there, so it blocks nothing.
 constexpr double kNothingSeen = std::numeric_limits<double>::infinity();
-
-bool Fail(std::string* error, const std::string& what) {
-  if (error) *error = what;
-  return false;
-}
 
 }  // namespace
 

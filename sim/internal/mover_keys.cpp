@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planners/error.h"
 #include "sim/internal/scenario_keys.h"
 #include "sim/static_geometry.h"
 
@@ -171,10 +172,7 @@ bool InRange(const MoverKey& k, double v) {
   return true;
 }
 
-bool Fail(std::string* error, std::string message) {
-  if (error) *error = std::move(message);
-  return false;
-}
+using planners::Fail;
 
 std::string Idx(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
