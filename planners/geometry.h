@@ -2,6 +2,8 @@
 // angles counter-clockwise in radians.
 #pragma once
 
+#include <algorithm>
+
 #include <Eigen/Core>
 
 namespace depbench::planners {
@@ -33,5 +35,16 @@ Pose2 Compose(const Pose2& a, const Pose2& b);
 /// True when every component is finite.
 bool IsFinite(const Pose2& p);
 bool IsFinite(const Vec2& v);
+
+/// z of the cross product a x b (positive when b lies counter-clockwise of a), m^2.
+inline double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Distance from `p` to the segment a-b (a point when a == b), metres.
+inline double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
 
 }  // namespace depbench::planners

@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using planners::Cross;
+using planners::PointSegmentDistance;  // the root of PointSegmentDistanceSquared below
 
 double PointSegmentDistanceSquared(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -27,10 +28,6 @@ double PointSegmentDistanceSquared(const Vec2& p, const Vec2& a, const Vec2& b) 
   double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
   return (p - (a + t * ab)).squaredNorm();
-}
-
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  return std::sqrt(PointSegmentDistanceSquared(p, a, b));
 }
 
 // Squared: 0 when the segments cross or touch; touching and collinear overlap come out as 0

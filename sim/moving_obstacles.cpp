@@ -4,64 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/static_geometry.h"
+
 namespace depbench::sim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 std::vector<Vec2> Ccw(std::vector<Vec2> p) {
-  double area = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) area += Cross(p[i], p[(i + 1) % p.size()]);
-  if (area < 0.0) std::reverse(p.begin(), p.end());
+  if (SignedArea(p) < 0.0) std::reverse(p.begin(), p.end());
   return p;
-}
-
-// Largest signed distance of `q` outside the edges of CCW polygon `p` (<= 0: inside or on it).
-double Separation(const std::vector<Vec2>& p, const Vec2& q) {
-  double best = -kInf;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Vec2 e = p[(i + 1) % p.size()] - p[i];
-    best = std::max(best, Vec2(e.y(), -e.x()).normalized().dot(q - p[i]));
-  }
-  return best;
-}
-
-double PolygonDistance(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  // Separating axes over both polygons' edges: none separates -> they touch or overlap.
-  double sep = -kInf;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::vector<Vec2>& p = pass == 0 ? a : b;
-    const std::vector<Vec2>& q = pass == 0 ? b : a;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Vec2 e = p[(i + 1) % p.size()] - p[i];
-      const Vec2 n = Vec2(e.y(), -e.x()).normalized();
-      double m = kInf;
-      for (const Vec2& v : q) m = std::min(m, n.dot(v - p[i]));
-      sep = std::max(sep, m);
-    }
-  }
-  if (sep <= 0.0) return 0.0;
-  // Apart: the closest pair is a vertex of one against an edge of the other.
-  double d = kInf;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::vector<Vec2>& p = pass == 0 ? a : b;
-    const std::vector<Vec2>& q = pass == 0 ? b : a;
-    for (const Vec2& v : q) {
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        d = std::min(d, PointSegmentDistance(v, p[i], p[(i + 1) % p.size()]));
-      }
-    }
-  }
-  return d;
 }
 
 // Point i of the path's segment sequence (loop: the first point again after the last).
@@ -237,14 +187,10 @@ double BodyToMoverDistance(const std::vector<Vec2>& body, const MoverShape& shap
                            const Vec2& position) {
   const std::vector<Vec2> b = Ccw(body);
   if (shape.kind != MoverShape::Kind::kCircle) {
-    return PolygonDistance(b, MoverPolygon(shape, position));
+    const double gap = ConvexGap(b, MoverPolygon(shape, position));
+    return gap <= 0.0 ? 0.0 : gap;  // touching or overlapping: 0
   }
-  if (Separation(b, position) <= 0.0) return 0.0;  // centre inside the body
-  double d = kInf;
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    d = std::min(d, PointSegmentDistance(position, b[i], b[(i + 1) % b.size()]));
-  }
-  return std::max(0.0, d - shape.radius);
+  return std::max(0.0, ConvexCircleGap(b, position, shape.radius));
 }
 
 }  // namespace depbench::sim

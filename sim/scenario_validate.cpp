@@ -46,8 +46,7 @@ std::string Idx(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
+using planners::Cross;
 using planners::Fail;
 
 bool CheckFinite(const Vec2& v, const std::string& path, std::string* error) {
@@ -102,64 +101,6 @@ bool CheckConvexPolygon(const Poly& p, const std::string& path, bool require_ccw
   return true;
 }
 
-double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
-/// Largest signed distance of `p` outside the edges of CCW polygon `poly` (< 0: inside).
-double EdgeSeparation(const Poly& poly, const Vec2& p) {
-  double best = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
-    const Vec2 n = Vec2(e.y(), -e.x()).normalized();  // outward for CCW
-    best = std::max(best, n.dot(p - poly[i]));
-  }
-  return best;
-}
-
-/// Gap between two convex CCW polygons: their distance when apart, <= 0 when they touch or
-/// overlap (separating-axis test over both polygons' edge normals).
-double PolyGap(const Poly& a, const Poly& b) {
-  double sep = -std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    const Poly& p = pass == 0 ? a : b;
-    const Poly& q = pass == 0 ? b : a;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Vec2 e = p[(i + 1) % p.size()] - p[i];
-      const Vec2 n = Vec2(e.y(), -e.x()).normalized();
-      double m = std::numeric_limits<double>::infinity();
-      for (const Vec2& v : q) m = std::min(m, n.dot(v - p[i]));
-      sep = std::max(sep, m);
-    }
-  }
-  if (sep <= 0.0) return sep;
-  // Apart: the closest pair is a vertex of one against an edge of the other.
-  double d = std::numeric_limits<double>::infinity();
-  for (int pass = 0; pass < 2; ++pass) {
-    const Poly& p = pass == 0 ? a : b;
-    const Poly& q = pass == 0 ? b : a;
-    for (const Vec2& v : q) {
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        d = std::min(d, PointSegmentDistance(v, p[i], p[(i + 1) % p.size()]));
-      }
-    }
-  }
-  return d;
-}
-
-double CircleGap(const Poly& p, const Vec2& c, double r) {
-  const double sep = EdgeSeparation(p, c);
-  if (sep <= 0.0) return sep - r;  // centre inside the polygon
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    d = std::min(d, PointSegmentDistance(c, p[i], p[(i + 1) % p.size()]));
-  }
-  return d - r;
-}
-
 bool CheckObstacle(const Obstacle& o, const std::string& path, std::string* error) {
   if (const auto* w = std::get_if<Wall>(&o)) {
     if (w->points.size() < 2) {
@@ -203,13 +144,13 @@ bool CheckObstacle(const Obstacle& o, const std::string& path, std::string* erro
 
 /// Smallest gap between the placed body (CCW) and primitive `p` (<= 0: overlap).
 double BodyGap(const Poly& body, const StaticPrimitive& p) {
-  if (p.kind == StaticPrimitive::Kind::kCircle) return CircleGap(body, p.center, p.radius);
-  return PolyGap(body, p.points);
+  if (p.kind == StaticPrimitive::Kind::kCircle) return ConvexCircleGap(body, p.center, p.radius);
+  return ConvexGap(body, p.points);
 }
 
 bool PointInside(const Vec2& q, const StaticPrimitive& p) {
   if (p.kind == StaticPrimitive::Kind::kCircle) return (q - p.center).norm() < p.radius;
-  return EdgeSeparation(p.points, q) < 0.0;
+  return ConvexSeparation(p.points, q) < 0.0;
 }
 
 bool CheckInside(const Pose2& pose, const char* key, const std::pair<Vec2, Vec2>& bounds,

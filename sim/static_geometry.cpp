@@ -14,7 +14,7 @@ namespace {
 // Wall segments shorter than this are refused, metres (a zero-length segment has no heading).
 constexpr double kMinSegment = 1e-6;
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using planners::Cross;
 
 std::string Where(std::size_t index) { return "world.obstacles[" + std::to_string(index) + "]"; }
 
@@ -152,6 +152,55 @@ double SignedArea(const std::vector<Vec2>& points) {
     twice += Cross(points[i], points[(i + 1) % points.size()]);
   }
   return 0.5 * twice;
+}
+
+double ConvexSeparation(const std::vector<Vec2>& poly, const Vec2& p) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+    const Vec2 n = Vec2(e.y(), -e.x()).normalized();  // outward for counter-clockwise
+    best = std::max(best, n.dot(p - poly[i]));
+  }
+  return best;
+}
+
+double ConvexGap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double sep = -kInf;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<Vec2>& p = pass == 0 ? a : b;
+    const std::vector<Vec2>& q = pass == 0 ? b : a;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec2 e = p[(i + 1) % p.size()] - p[i];
+      const Vec2 n = Vec2(e.y(), -e.x()).normalized();
+      double m = kInf;
+      for (const Vec2& v : q) m = std::min(m, n.dot(v - p[i]));
+      sep = std::max(sep, m);
+    }
+  }
+  if (sep <= 0.0) return sep;
+  // Apart: the closest pair is a vertex of one against an edge of the other.
+  double d = kInf;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<Vec2>& p = pass == 0 ? a : b;
+    const std::vector<Vec2>& q = pass == 0 ? b : a;
+    for (const Vec2& v : q) {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        d = std::min(d, planners::PointSegmentDistance(v, p[i], p[(i + 1) % p.size()]));
+      }
+    }
+  }
+  return d;
+}
+
+double ConvexCircleGap(const std::vector<Vec2>& poly, const Vec2& centre, double radius) {
+  const double sep = ConvexSeparation(poly, centre);
+  if (sep <= 0.0) return sep - radius;  // centre inside the polygon
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    d = std::min(d, planners::PointSegmentDistance(centre, poly[i], poly[(i + 1) % poly.size()]));
+  }
+  return d - radius;
 }
 
 bool IsConvex(const std::vector<Vec2>& points, double min_edge) {

@@ -72,6 +72,19 @@ inline constexpr double kMinPolygonEdge = 0.01;
 /// Signed area of a polygon, m^2 (positive when counter-clockwise).
 double SignedArea(const std::vector<Vec2>& points);
 
+/// Largest signed distance of `p` outside the edges of the convex counter-clockwise polygon
+/// `poly`, metres: <= 0 when `p` is inside it or on its boundary.
+double ConvexSeparation(const std::vector<Vec2>& poly, const Vec2& p);
+
+/// Gap between two convex counter-clockwise polygons, metres: their distance when they are
+/// apart; when they touch or overlap, the largest separation along an edge normal of either
+/// (<= 0, the separating-axis test).
+double ConvexGap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
+/// Gap between a convex counter-clockwise polygon and the disc of `radius` at `centre`,
+/// metres: their distance when apart, <= 0 when they touch or overlap.
+double ConvexCircleGap(const std::vector<Vec2>& poly, const Vec2& centre, double radius);
+
 /// True when the polygon is strictly convex with no two vertices closer than `min_edge`
 /// metres, in either winding.
 bool IsConvex(const std::vector<Vec2>& points, double min_edge);

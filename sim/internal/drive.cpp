@@ -15,7 +15,7 @@ constexpr double kCastorSmoothSpeed = 0.01;
 // tests' 10 s arcs (measured); 4 leave a margin for abrupt set-point changes.
 constexpr int kWheelSweeps = 4;
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using planners::Cross;
 Vec2 Perp(const Vec2& r) { return Vec2(-r.y(), r.x()); }  // omega x r = omega * Perp(r)
 b2Vec2 ToB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -136,6 +137,39 @@ TEST(StaticGeometry, ValidatorMetricAndPhysicsSeeTheSameShallowJoint) {
   EXPECT_FALSE(s.Validate(&error));
   EXPECT_NE(error.find("world.obstacles[0]: is 0.003 m from the robot"), std::string::npos)
       << error;
+}
+
+// The unit square, counter-clockwise, for the gap tests below.
+const std::vector<Vec2> kSquare = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}};
+
+TEST(ConvexGap, SeparationIsTheLargestOutsideDistanceOverTheEdges) {
+  EXPECT_DOUBLE_EQ(ConvexSeparation(kSquare, Vec2(3.0, 0.5)), 2.0);   // right edge
+  EXPECT_DOUBLE_EQ(ConvexSeparation(kSquare, Vec2(3.0, 5.0)), 4.0);   // top edge wins
+  EXPECT_DOUBLE_EQ(ConvexSeparation(kSquare, Vec2(0.5, 0.25)), -0.25); // inside: nearest edge
+}
+
+TEST(ConvexGap, PolygonsApartTouchingAndOverlapping) {
+  // A square shifted 3 right and 4 up: corner (1, 1) to corner (3, 4) is sqrt(2^2 + 3^2).
+  std::vector<Vec2> far = kSquare;
+  for (Vec2& v : far) v += Vec2(3.0, 4.0);
+  EXPECT_NEAR(ConvexGap(kSquare, far), std::sqrt(13.0), 1e-12);
+  std::vector<Vec2> beside = kSquare;
+  for (Vec2& v : beside) v += Vec2(1.5, 0.0);  // 0.5 m to the right
+  EXPECT_NEAR(ConvexGap(kSquare, beside), 0.5, 1e-12);
+  std::vector<Vec2> touching = kSquare;
+  for (Vec2& v : touching) v += Vec2(1.0, 0.0);
+  EXPECT_NEAR(ConvexGap(kSquare, touching), 0.0, 1e-12);
+  std::vector<Vec2> overlap = kSquare;
+  for (Vec2& v : overlap) v += Vec2(0.75, 0.0);  // 0.25 m deep: separation -0.25
+  EXPECT_NEAR(ConvexGap(kSquare, overlap), -0.25, 1e-12);
+}
+
+TEST(ConvexGap, CircleApartAndWithItsCentreInside) {
+  EXPECT_NEAR(ConvexCircleGap(kSquare, Vec2(3.0, 0.5), 0.5), 1.5, 1e-12);  // 2 - 0.5
+  // Beyond the corner (1, 1): sqrt(3^2 + 4^2) - 1 = 4.
+  EXPECT_NEAR(ConvexCircleGap(kSquare, Vec2(4.0, 5.0), 1.0), 4.0, 1e-12);
+  // Centre 0.25 inside the bottom edge: -0.25 - 0.1.
+  EXPECT_NEAR(ConvexCircleGap(kSquare, Vec2(0.5, 0.25), 0.1), -0.35, 1e-12);
 }
 
 }  // namespace
