@@ -17,19 +17,8 @@ struct BareWorld::Impl {
     world.SetAllowSleeping(false);
     b2BodyDef ground_def;
     shapes = internal::AddObstacles(world.CreateBody(&ground_def), s.world);
-    b2BodyDef def;
-    def.type = b2_dynamicBody;  // dynamic, as the simulator's: same contacts and solver work
-    def.position = b2Vec2(static_cast<float>(s.start.x), static_cast<float>(s.start.y));
-    def.angle = static_cast<float>(s.start.theta);
-    def.allowSleep = false;
-    robot = world.CreateBody(&def);
-    const std::vector<Vec2> core =
-        internal::InsetConvex(BodyPolygon(s.robot), internal::kBodyInset);
-    const b2PolygonShape shape = internal::MakePolygonShape(core, "robot.body_polygon");
-    b2FixtureDef fixture;
-    fixture.shape = &shape;
-    fixture.density = static_cast<float>(s.robot.mass / SignedArea(core));
-    robot->CreateFixture(&fixture);
+    // The simulator's own body (dynamic, same fixture): same contacts and solver work.
+    robot = internal::AddRobotBody(&world, s);
     box2d = internal::MakeBox2dCaster(&world, robot, &shapes);
     grid = internal::MakeGridCaster(&world, robot, &shapes);
     const std::size_t n = static_cast<std::size_t>(std::max(1, s.lidar.beams));

@@ -220,20 +220,7 @@ struct Simulation::Impl {
     b2BodyDef ground_def;
     obstacle_shapes = internal::AddObstacles(world.CreateBody(&ground_def), s.world);
 
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position = b2Vec2(static_cast<float>(s.start.x), static_cast<float>(s.start.y));
-    def.angle = static_cast<float>(s.start.theta);
-    def.allowSleep = false;
-    robot = world.CreateBody(&def);
-    const std::vector<Vec2> core =
-        internal::InsetConvex(BodyPolygon(s.robot), internal::kBodyInset);
-    const b2PolygonShape core_shape = internal::MakePolygonShape(core, "robot.body_polygon (less 2 cm of skin)");
-    b2FixtureDef fixture;
-    fixture.shape = &core_shape;
-    fixture.density = static_cast<float>(mass.mass / SignedArea(core));
-    fixture.friction = static_cast<float>(s.world.obstacle_friction);
-    robot->CreateFixture(&fixture);
+    robot = internal::AddRobotBody(&world, s);
     // Box2D's own mass data would put the centre of mass at the polygon's centroid; the
     // loads put it near the axle (world_builder.h), and I is the plate's about that point.
     b2MassData md;

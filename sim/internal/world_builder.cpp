@@ -96,6 +96,23 @@ b2PolygonShape MakePolygonShape(const std::vector<Vec2>& points, const char* wha
   return shape;
 }
 
+b2Body* AddRobotBody(b2World* world, const Scenario& s) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.position = b2Vec2(static_cast<float>(s.start.x), static_cast<float>(s.start.y));
+  def.angle = static_cast<float>(s.start.theta);
+  def.allowSleep = false;
+  b2Body* robot = world->CreateBody(&def);
+  const std::vector<Vec2> core = InsetConvex(BodyPolygon(s.robot), kBodyInset);
+  const b2PolygonShape core_shape = MakePolygonShape(core, "robot.body_polygon (less 2 cm of skin)");
+  b2FixtureDef fixture;
+  fixture.shape = &core_shape;
+  fixture.density = static_cast<float>(s.robot.mass / SignedArea(core));
+  fixture.friction = static_cast<float>(s.world.obstacle_friction);
+  robot->CreateFixture(&fixture);
+  return robot;
+}
+
 MassProperties RobotMassProperties(const RobotConfig& robot) {
   MassProperties mp;
   mp.mass = robot.mass;

@@ -60,6 +60,12 @@ std::vector<Vec2> InsetConvex(const std::vector<Vec2>& points, double inset);
 /// the message when Box2D could not represent it faithfully.
 b2PolygonShape MakePolygonShape(const std::vector<Vec2>& points, const char* what);
 
+/// The robot's body in `world`: dynamic, never sleeping, at the scenario's start pose, with
+/// one fixture, the body polygon moved inward by kBodyInset (its skin makes up the rest), of
+/// the robot's mass and with the world's obstacle friction. The simulator sets its own mass
+/// data afterwards. Throws std::invalid_argument as MakePolygonShape.
+b2Body* AddRobotBody(b2World* world, const Scenario& scenario);
+
 /// Mass properties of the robot: total mass (kg), centre of mass in the robot frame (m)
 /// and yaw inertia about the centre of mass (kg m^2).
 struct MassProperties {
