@@ -15,31 +15,13 @@
 #include "suites/merge.h"
 #include "suites/runner.h"
 #include "suites/suite_file.h"
-#include "tests/common/test_dir.h"
+#include "tests/suite/small_suite_cli.h"
 
 namespace depbench::suites {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// ci.yaml's shape at a small size: 2 planners x (2 families x 4 trials) = 16 runs of at most
-// 25 simulated seconds, jitter and noise on.
-const char* kSuite = R"(name: small
-seed: 11
-trials: 4
-scenarios:
-  - family: clutter
-    params: {count: [3, 6], time_limit: 25}
-  - family: l_corridor
-    params: {width: [1.8, 2.2], leg1_length: 3, leg2_length: 2.5, time_limit: 25}
-planners:
-  - dep
-  - {label: vph_fast, planner: vph}
-vary:
-  start: {x: 0.05, y: 0.05, theta: 0.05}
-  obstacles: {x: 0.05, y: 0.05}
-)";
 
 TEST(ParseShard, AcceptsKOfNFromOne) {
   ShardSpec s;
@@ -66,26 +48,10 @@ TEST(ShardJobCount, SplitsEveryJobOnce) {
   EXPECT_EQ(ShardJobCount(0, 0, 2), 0u);
 }
 
-class ShardCli : public ::testing::Test {
+class ShardCli : public test::SmallSuiteCli {
  protected:
-  void SetUp() override {
-    dir_ = depbench::test::FreshTestDir("depbench_shard_cli");
-    suite_ = (dir_ / "small.yaml").string();
-    std::ofstream(suite_) << kSuite;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  ShardCli() : SmallSuiteCli("depbench_shard_cli") {}
 
-  int Cli(const std::string& args) {
-    const std::string cmd = "timeout 120 " + std::string(DEPBENCH_CLI) + " " + args + " > " +
-                            (dir_ / "stdout.txt").string() + " 2> " + (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string Stderr() {
-    std::string s;
-    report::ReadFile((dir_ / "stderr.txt").string(), &s, nullptr);
-    return s;
-  }
   json Read(const fs::path& p) {
     std::string text;
     EXPECT_TRUE(report::ReadFile(p.string(), &text, nullptr)) << p;
@@ -122,9 +88,6 @@ class ShardCli : public ::testing::Test {
     EXPECT_EQ(e.find('\n'), e.size() - 1) << e;
     EXPECT_EQ(e.rfind("depbench: ", 0), 0u) << e;
   }
-
-  fs::path dir_;
-  std::string suite_;
 };
 
 TEST_F(ShardCli, ThreeShardsMergeToTheUnshardedSummary) {
@@ -178,7 +141,7 @@ TEST_F(ShardCli, MergeRefusesMissingRepeatedForeignAndUnfinishedShards) {
             2);
   ExpectOneLine("shard 2/2, but");
   // Another suite (another seed): named by its first difference.
-  std::string other = kSuite;
+  std::string other = test::kSmallSuite;
   other.replace(other.find("seed: 11"), 8, "seed: 12");
   std::ofstream(dir_ / "other.yaml") << other;
   ASSERT_EQ(Shard(3, 3, "o3", Dir("other.yaml")), 0) << Stderr();

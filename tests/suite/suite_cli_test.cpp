@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "tests/common/test_dir.h"
+#include "tests/suite/small_suite_cli.h"
 #include "report/atomic_file.h"
 #include "suites/gate.h"
 #include "suites/suite_file.h"
@@ -30,44 +30,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// 2 planners x 2 families x 4 trials = 16 runs of at most 25 simulated seconds.
-const char* kSuite = R"(name: small
-seed: 11
-trials: 4
-scenarios:
-  - family: clutter
-    params: {count: [3, 6], time_limit: 25}
-  - family: l_corridor
-    params: {width: [1.8, 2.2], leg1_length: 3, leg2_length: 2.5, time_limit: 25}
-planners:
-  - dep
-  - {label: vph_fast, planner: vph}
-vary:
-  start: {x: 0.05, y: 0.05, theta: 0.05}
-  obstacles: {x: 0.05, y: 0.05}
-)";
-
-class SuiteCli : public ::testing::Test {
+class SuiteCli : public test::SmallSuiteCli {
  protected:
-  void SetUp() override {
-    dir_ = depbench::test::FreshTestDir("depbench_suite_cli");
-    suite_ = (dir_ / "small.yaml").string();
-    std::ofstream(suite_) << kSuite;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  SuiteCli() : SmallSuiteCli("depbench_suite_cli") {}
 
-  int Cli(const std::string& args) {
-    // timeout(1): a command that hangs fails its test (exit 124) instead of stalling ctest.
-    const std::string cmd = "timeout 120 " + std::string(DEPBENCH_CLI) + " " + args + " > " +
-                            (dir_ / "stdout.txt").string() + " 2> " + (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::string Stderr() {
-    std::string s;
-    ReadFile((dir_ / "stderr.txt").string(), &s, nullptr);
-    return s;
-  }
   json Summary(const std::string& out) {
     std::string text;
     EXPECT_TRUE(ReadFile((dir_ / out / "summary.json").string(), &text, nullptr));
@@ -86,9 +52,6 @@ class SuiteCli : public ::testing::Test {
     }
     return h;
   }
-
-  fs::path dir_;
-  std::string suite_;
 };
 
 TEST_F(SuiteCli, ThreadCountDoesNotChangeResults) {
