@@ -17,14 +17,7 @@
 namespace depbench::planners::vph {
 namespace {
 
-using vph_test::kDeg;
-using vph_test::SetBeams;
-using vph_test::UniformScan;
-using vph_test::VphRig;
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using namespace vph_test;  // the scans, the rig and the constants of these tests
 
 // The planner's step 1 for a front semicircle: ranges behind are nothing (+inf) before the
 // enlargement, the histogram behind is -R after it.

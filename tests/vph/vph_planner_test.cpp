@@ -15,13 +15,7 @@
 namespace depbench::planners {
 namespace {
 
-using vph_test::kDeg;
-using vph_test::SetBeams;
-using vph_test::UniformScan;
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace vph_test;  // the scans, the rig and the constants of these tests
 
 struct Call {
   Scan scan = UniformScan(360);
@@ -37,7 +31,6 @@ struct Call {
   }
 };
 
-using vph_test::VphRig;
 std::unique_ptr<VphRig> Vph() { return std::make_unique<VphRig>(); }
 double D(const ParamMap& p, const char* name) { return std::get<double>(p.at(name)); }
 

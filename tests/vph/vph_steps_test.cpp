@@ -12,13 +12,7 @@
 namespace depbench::planners::vph {
 namespace {
 
-using vph_test::kDeg;
-using vph_test::SetBeams;
-using vph_test::UniformScan;
-
-constexpr double kPi = std::numbers::pi;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace vph_test;  // the scans, the rig and the constants of these tests
 
 std::vector<double> Sines(int n) {
   std::vector<double> s;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <memory>
@@ -16,7 +17,10 @@
 
 namespace depbench::planners::vph_test {
 
-inline constexpr double kDeg = std::numbers::pi / 180.0;
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kDeg = kPi / 180.0;
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// N uniform beams, every range `range` (default: 12 m, i.e. the sensor's limit).
 inline Scan UniformScan(int n, double range = 12.0) {
