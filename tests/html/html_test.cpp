@@ -12,6 +12,7 @@
 
 #include "report/atomic_file.h"
 #include "report/html.h"
+#include "tests/common/straight_run.h"
 
 namespace depbench::report {
 namespace {
@@ -137,38 +138,17 @@ TEST(EscapeHtml, ReplacesTheFiveSpecialCharacters) {
 
 // A 10 x 5 m room with one box; the robot drives straight along y from x = 1 to x = 9.
 sim::Scenario Room(const std::string& name) {
-  sim::Scenario s;
-  s.name = name;
-  s.world.bounds = std::make_pair(Vec2(0.0, 0.0), Vec2(10.0, 5.0));
-  sim::Box box;
-  box.center = Vec2(5.0, 4.2);
-  box.size = Vec2(1.0, 0.6);
-  s.world.obstacles.push_back(box);
-  s.start = {1.0, 2.5, 0.0};
-  s.goal = {9.0, 2.5, 0.0};
+  sim::Scenario s = test::BoxRoom(name, Vec2(10.0, 5.0), Vec2(5.0, 4.2));
   s.seed = 7;
   return s;
 }
 
 sim::RunRecord Straight(double y, const std::string& planner, sim::Outcome outcome) {
-  sim::RunRecord r;
-  r.scenario = "room";
-  r.planner = planner;
+  sim::RunRecord r = test::StraightRun("room", planner, y, 0.1, 320);  // 10 Hz for 32 s
   r.seed = 7;
   r.outcome = outcome;
   r.message = "ended <here> & now";
-  r.sim_time_s = 32.0;
-  r.danger_distance_m = 0.1;
   r.planner_params = {{"w_angle", 0.5}, {"eps", 0.35}};
-  for (int i = 0; i <= 320; ++i) {  // 10 Hz, 0.25 m/s
-    sim::TrajectorySample s;
-    s.t = i * 0.1;
-    s.truth = {1.0 + 0.25 * s.t, y, 0.0};
-    s.odom = s.truth;
-    s.v = 0.25;
-    s.clearance = 1.0;
-    r.trajectory.push_back(s);
-  }
   for (int i = 0; i < 20; ++i) {
     sim::PlanCycle c;
     c.t = i * 1.6;

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/straight_run.h"
 #include "tests/common/test_dir.h"
 #include "report/plot/plot.h"
 
@@ -42,36 +43,12 @@ std::vector<unsigned char> ReadBytes(const fs::path& p) {
 bool OsMesaMapped() { return ReadText("/proc/self/maps").find("libOSMesa") != std::string::npos; }
 
 // An 8 x 4 m room with one box; the robot drives along y = 2 from x = 1 to x = 7 at 0.25 m/s.
-sim::Scenario Room() {
-  sim::Scenario s;
-  s.name = "lazy_room";
-  s.world.bounds = std::make_pair(Vec2(0.0, 0.0), Vec2(8.0, 4.0));
-  sim::Box box;
-  box.center = Vec2(4.0, 3.2);
-  box.size = Vec2(1.0, 0.6);
-  s.world.obstacles.push_back(box);
-  s.start = {1.0, 2.0, 0.0};
-  s.goal = {7.0, 2.0, 0.0};
-  return s;
-}
+sim::Scenario Room() { return test::BoxRoom("lazy_room", Vec2(8.0, 4.0), Vec2(4.0, 3.2)); }
 
 sim::RunRecord RoomRun() {
-  sim::RunRecord r;
-  r.scenario = "lazy_room";
-  r.planner = "direct";
+  // 50 Hz for 24 s: 1 + 24 * 0.25 = 7 m at the end.
+  sim::RunRecord r = test::StraightRun("lazy_room", "direct", 2.0, 0.02, 1200);
   r.seed = 1;
-  r.outcome = sim::Outcome::kSuccess;
-  r.sim_time_s = 24.0;
-  r.danger_distance_m = 0.1;
-  for (int i = 0; i <= 1200; ++i) {  // 50 Hz for 24 s: 1 + 24 * 0.25 = 7 m at the end
-    sim::TrajectorySample t;
-    t.t = i * 0.02;
-    t.truth = {1.0 + 0.25 * t.t, 2.0, 0.0};
-    t.odom = t.truth;
-    t.v = 0.25;
-    t.clearance = 1.0;
-    r.trajectory.push_back(t);
-  }
   return r;
 }
 

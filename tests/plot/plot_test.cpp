@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "report/plot/plot.h"
+#include "tests/common/straight_run.h"
 
 namespace depbench::report {
 namespace {
@@ -67,37 +68,11 @@ std::size_t DistinctColours(const Decoded& d) {
 }
 
 // A 10 x 5 m room with one box; the robot drives straight along y = 2.5 from x = 1 to x = 9.
-sim::Scenario StraightScenario() {
-  sim::Scenario s;
-  s.name = "straight";
-  s.world.bounds = std::make_pair(Vec2(0.0, 0.0), Vec2(10.0, 5.0));
-  sim::Box box;
-  box.center = Vec2(5.0, 4.2);
-  box.size = Vec2(1.0, 0.6);
-  s.world.obstacles.push_back(box);
-  s.start = {1.0, 2.5, 0.0};
-  s.goal = {9.0, 2.5, 0.0};
-  return s;
-}
+sim::Scenario StraightScenario() { return test::BoxRoom("straight", Vec2(10.0, 5.0), Vec2(5.0, 4.2)); }
 
 sim::RunRecord StraightRun(double y, const std::string& planner) {
-  sim::RunRecord r;
-  r.scenario = "straight";
-  r.planner = planner;
+  sim::RunRecord r = test::StraightRun("straight", planner, y, 0.02, 1600);  // 50 Hz for 32 s
   r.seed = 7;
-  r.outcome = sim::Outcome::kSuccess;
-  r.sim_time_s = 32.0;
-  r.danger_distance_m = 0.1;
-  for (int i = 0; i <= 1600; ++i) {  // 50 Hz, 0.25 m/s
-    sim::TrajectorySample s;
-    s.t = i * 0.02;
-    s.truth = {1.0 + 0.25 * s.t, y, 0.0};
-    s.odom = s.truth;
-    s.v = 0.25;
-    s.omega = 0.0;
-    s.clearance = 1.0;
-    r.trajectory.push_back(s);
-  }
   return r;
 }
 
