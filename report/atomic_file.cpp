@@ -10,27 +10,38 @@
 
 namespace depbench::report {
 
-bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    if (error) *error = "cannot create " + tmp + ": " + std::strerror(errno);
-    return false;
-  }
-  const char* p = contents.data();
-  std::size_t left = contents.size();
+namespace {
+
+// The temporary beside `path` that is renamed onto it once complete.
+std::string TemporaryName(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+int CreateTemporary(const std::string& tmp) {
+  return ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+}
+
+// Writes all of `data` to `fd` (retrying interrupted writes); false with the message in
+// *failure.
+bool WriteAll(int fd, std::string_view data, const std::string& tmp, std::string* failure) {
+  const char* p = data.data();
+  std::size_t left = data.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      if (error) *error = "cannot write " + tmp + ": " + std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
+      *failure = "cannot write " + tmp + ": " + std::strerror(errno);
       return false;
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
+  return true;
+}
+
+// Closes the complete temporary and renames it onto `path`; on failure the temporary is
+// removed and `path` is untouched.
+bool Publish(int fd, const std::string& tmp, const std::string& path, std::string* error) {
   // fsync so that after a crash the renamed file has its contents, not zeros.
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     if (error) *error = "cannot flush " + tmp + ": " + std::strerror(errno);
@@ -45,9 +56,28 @@ bool WriteFileAtomic(const std::string& path, std::string_view contents, std::st
   return true;
 }
 
+}  // namespace
+
+bool WriteFileAtomic(const std::string& path, std::string_view contents, std::string* error) {
+  const std::string tmp = TemporaryName(path);
+  const int fd = CreateTemporary(tmp);
+  if (fd < 0) {
+    if (error) *error = "cannot create " + tmp + ": " + std::strerror(errno);
+    return false;
+  }
+  std::string failure;
+  if (!WriteAll(fd, contents, tmp, &failure)) {
+    if (error) *error = failure;
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return false;
+  }
+  return Publish(fd, tmp, path, error);
+}
+
 AtomicFileWriter::AtomicFileWriter(std::string path)
-    : path_(std::move(path)), tmp_(path_ + ".tmp." + std::to_string(::getpid())) {
-  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    : path_(std::move(path)), tmp_(TemporaryName(path_)) {
+  fd_ = CreateTemporary(tmp_);
   if (fd_ < 0) failure_ = "cannot create " + tmp_ + ": " + std::strerror(errno);
 }
 
@@ -59,18 +89,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 bool AtomicFileWriter::Flush(std::string* error) {
-  const char* p = buffer_.data();
-  std::size_t left = buffer_.size();
-  while (left > 0 && failure_.empty()) {
-    const ssize_t n = ::write(fd_, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      failure_ = "cannot write " + tmp_ + ": " + std::strerror(errno);
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
+  if (failure_.empty()) WriteAll(fd_, buffer_, tmp_, &failure_);
   buffer_.clear();
   if (!failure_.empty() && error) *error = failure_;
   return failure_.empty();
@@ -90,17 +109,7 @@ bool AtomicFileWriter::Commit(std::string* error) {
   if (!Flush(error)) return false;
   const int fd = fd_;
   fd_ = -1;
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    if (error) *error = "cannot flush " + tmp_ + ": " + std::strerror(errno);
-    ::unlink(tmp_.c_str());
-    return false;
-  }
-  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    if (error) *error = "cannot rename " + tmp_ + " to " + path_ + ": " + std::strerror(errno);
-    ::unlink(tmp_.c_str());
-    return false;
-  }
-  return true;
+  return Publish(fd, tmp_, path_, error);
 }
 
 bool ReadFile(const std::string& path, std::string* contents, std::string* error) {
