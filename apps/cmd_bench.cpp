@@ -188,8 +188,7 @@ int Bench(const BenchArgs& args) {
   if (args.json == "-") {
     std::cout << text;
   } else if (!report::WriteFileAtomic(args.json, text, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return 3;  // an I/O failure, as in `run`
+    return IoFailure(error);
   } else {
     std::cout << "bench: " << args.json << "\n";
   }

@@ -48,8 +48,7 @@ int Check(const CheckArgs& args) {
   if (!args.junit.empty()) {
     const std::string suite = summary.value("suite", std::string("suite"));
     if (!report::WriteFileAtomic(args.junit, suites::GateJUnitXml(results, suite), &error)) {
-      std::cerr << "depbench: " << error << "\n";
-      return kExitIoFailure;
+      return IoFailure(error);
     }
     std::cout << "junit: " << args.junit << "\n";
   }

@@ -51,8 +51,7 @@ int Generate(const GenerateArgs& args) {
   }
   const std::string yaml = sim::WriteScenarioYaml(scenario);
   if (!report::WriteFileAtomic(args.out, yaml, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   std::cout << args.family << " (seed " << seed << ") -> " << args.out << "\n";
   return kExitOk;

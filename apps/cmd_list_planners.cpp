@@ -11,6 +11,11 @@ int BadInput(const std::string& message) {
   return kExitBadInput;
 }
 
+int IoFailure(const std::string& message) {
+  std::cerr << "depbench: " << message << "\n";
+  return kExitIoFailure;
+}
+
 void AddListPlannersCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("list-planners", "Name every planner, one line each.");
   static bool params = false;

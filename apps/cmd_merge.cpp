@@ -30,8 +30,7 @@ int RunMergeCommand(const MergeArgs& args) {
     case suites::MergeStatus::kBadInput:
       return BadInput(error);
     case suites::MergeStatus::kIoFailure:
-      std::cerr << "depbench: " << error << "\n";
-      return kExitIoFailure;
+      return IoFailure(error);
     case suites::MergeStatus::kOk:
       break;
   }

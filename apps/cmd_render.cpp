@@ -79,8 +79,7 @@ int Render(const RenderArgs& args) {
     ok = report::RenderComparisonPng(scenarios[0], runs, options, &png, &error);
   }
   if (!ok || !report::WritePngFile(args.out, png, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   std::cout << "wrote " << args.out << "\n";
   return kExitOk;

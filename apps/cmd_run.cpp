@@ -176,8 +176,7 @@ int Run(const RunArgs& args) {
     const std::string dir =
         names.size() == 1 ? out : (std::filesystem::path(out) / names[i]).string();
     if (!WriteRun(dir, scenario, records.back(), output, &metrics[i], &cpu[i], &error)) {
-      std::cerr << "depbench: " << error << "\n";
-      return kExitIoFailure;
+      return IoFailure(error);
     }
     std::cout << scenario.name << " / " << names[i] << ": " << sim::ToString(records.back().outcome)
               << " after " << metrics[i].time_s << " s (" << records.back().message << ") -> "
@@ -191,15 +190,13 @@ int Run(const RunArgs& args) {
     std::vector<unsigned char> bytes;
     if (!report::RenderComparisonPng(scenario, runs, report::PlotOptions{}, &bytes, &error) ||
         !report::WritePngFile(png, bytes, &error)) {
-      std::cerr << "depbench: " << error << "\n";
-      return kExitIoFailure;
+      return IoFailure(error);
     }
     std::cout << "comparison picture: " << png << "\n";
     pictures.overview_png = std::move(bytes);
   }
   if (!WriteReportPage(out, scenario, names, runs, metrics, cpu, output.png, &pictures, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   std::cout << "report: " << (std::filesystem::path(out) / "report.html").string() << "\n";
   PrintTable(records, metrics, cpu);

@@ -232,8 +232,7 @@ int RunSuiteCommand(const SuiteArgs& args) {
   }
   fs::create_directories(out, ec);
   if (!suites::WriteFingerprint(out, fingerprint, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   suites::SuiteRunOptions options;
   options.out_dir = out;
@@ -246,8 +245,7 @@ int RunSuiteCommand(const SuiteArgs& args) {
   const std::size_t shard_jobs =
       suites::ShardJobCount(suites::JobList(suite).size(), options.shard_index, options.shard_count);
   if (sharded && !suites::WriteShardRecord(out, shard, shard_jobs, false, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   Progress progress;
   options.on_progress = [&progress](const suites::SuiteProgress& p) { progress.Update(p); };
@@ -259,14 +257,12 @@ int RunSuiteCommand(const SuiteArgs& args) {
   std::cerr << " on " << options.threads << " thread(s) -> " << out << std::endl;
   suites::SuiteProgress final_progress;
   if (!suites::RunSuite(suite, options, &final_progress, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   if (sharded) {
     // A shard is raw material for `merge`: its summary would be of a fraction of the suite.
     if (!suites::WriteShardRecord(out, shard, shard_jobs, true, &error)) {
-      std::cerr << "depbench: " << error << "\n";
-      return kExitIoFailure;
+      return IoFailure(error);
     }
     std::cout << "shard " << args.shard << ": " << shard_jobs << " run(s) in " << out
               << "; combine the shards with depbench merge --out DIR SHARD_DIR...\n";
@@ -284,8 +280,7 @@ int WriteSuiteOutputs(const std::string& out, const std::string& suite_name, boo
   if (!report::SummarizeRuns(out, suite_name, (fs::path(out) / "records.jsonl").string(), &summary,
                              &error) ||
       !report::WriteSummaryFiles(out, summary, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   std::vector<report::ReportPicture> pictures;
   if (!no_png && keep == suites::KeepRuns::kNone) {
@@ -294,8 +289,7 @@ int WriteSuiteOutputs(const std::string& out, const std::string& suite_name, boo
   if (!no_png) pictures = DrawPictures(out, summary, threads, keep != suites::KeepRuns::kNone);
   const std::string html = (fs::path(out) / "report.html").string();
   if (!report::WriteSuiteReportHtml(html, summary, pictures, report::HtmlOptions{}, &error)) {
-    std::cerr << "depbench: " << error << "\n";
-    return kExitIoFailure;
+    return IoFailure(error);
   }
   std::printf("%-14s %-16s %5s %8s %17s %10s\n", "planner", "scenario", "n", "success",
               "rate [Wilson 95%]", "median_t_s");

@@ -46,6 +46,10 @@ int WriteSuiteOutputs(const std::string& out, const std::string& suite_name, boo
 /// returns kExitBadInput.
 int BadInput(const std::string& message);
 
+/// Prints "depbench: <message>" to stderr and returns kExitIoFailure: a result could not be
+/// written (disk full, permissions).
+int IoFailure(const std::string& message);
+
 /// A CLI11 option parsed by our strict rules instead of CLI11's (which wraps "-1" to
 /// 2^64 - 1, saturates out-of-range seeds and accepts "nan"): the value is checked when the
 /// command runs, so the message names the flag.
