@@ -33,6 +33,11 @@ Pose2 Compose(const Pose2& a, const Pose2& b) {
   return Pose2{p.x(), p.y(), WrapAngle(a.theta + b.theta)};
 }
 
+double BearingFrom(const Pose2& frame, const Vec2& parent) {
+  const Vec2 l = ToLocal(frame, parent);
+  return (l.x() == 0.0 && l.y() == 0.0) ? 0.0 : std::atan2(l.y(), l.x());
+}
+
 bool IsFinite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
 }

@@ -32,6 +32,10 @@ Vec2 ToLocal(const Pose2& frame, const Vec2& parent);
 /// Pose `b` (given in frame `a`) expressed in `a`'s parent frame.
 Pose2 Compose(const Pose2& a, const Pose2& b);
 
+/// Bearing of a parent-frame point seen from `frame`, rad in [-pi, pi] (0 for the frame's
+/// own origin).
+double BearingFrom(const Pose2& frame, const Vec2& parent);
+
 /// True when every component is finite.
 bool IsFinite(const Pose2& p);
 bool IsFinite(const Vec2& v);

@@ -19,4 +19,24 @@ bool IsFinite(const PlannerOutput& out) {
          std::isfinite(out.v_mps) && std::isfinite(out.omega_radps);
 }
 
+PlannerOutput StopOutput(const Pose2& pose) {
+  PlannerOutput out;
+  out.target = IsFinite(pose) ? pose.position() : Vec2::Zero();
+  out.motion = Motion::kStop;
+  out.speed_cap_mps = 0.0;
+  return out;
+}
+
+bool HasValidPoseAndBody(const PlannerInput& in) {
+  const RobotGeometry& robot = in.robot;
+  return IsFinite(in.pose) && IsFinite(in.goal) && IsFinite(robot.lidar_mount) &&
+         std::isfinite(robot.width) && robot.width > 0.0 && std::isfinite(robot.front) &&
+         std::isfinite(robot.rear) && robot.front + robot.rear > 0.0;
+}
+
+Motion TurnOrTrack(double bearing, double align_angle, double rotate_angle, bool* rotating) {
+  *rotating = std::abs(bearing) > (*rotating ? align_angle : rotate_angle);
+  return *rotating ? Motion::kRotateInPlace : Motion::kTrack;
+}
+
 }  // namespace depbench::planners

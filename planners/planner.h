@@ -84,6 +84,19 @@ struct PlannerOutput {
 /// True when every number a controller would use is finite (and the cap not negative).
 bool IsFinite(const PlannerOutput& out);
 
+/// Stop where the robot is: kStop with speed cap 0, the target at the pose's position (the
+/// origin for a pose that is not finite). A planner's answer to input it cannot plan from.
+PlannerOutput StopOutput(const Pose2& pose);
+
+/// True when the pose, the goal and the LiDAR mount are finite and the body has a positive
+/// finite width and finite front and rear with front + rear > 0: enough to place the body.
+bool HasValidPoseAndBody(const PlannerInput& in);
+
+/// Turning on the spot with hysteresis: it starts when the target's bearing (robot frame,
+/// rad) is more than `rotate_angle` off the heading and ends once it is within `align_angle`.
+/// *rotating carries the state from cycle to cycle; returns kRotateInPlace or kTrack.
+Motion TurnOrTrack(double bearing, double align_angle, double rotate_angle, bool* rotating);
+
 /// A local planner. Its typed configuration is given at construction (see config.h and
 /// registry.h); everything it remembers between cycles is cleared by Reset().
 class Planner {

@@ -1,6 +1,8 @@
 // What a planner may know of the robot's body and sensor placement.
 #pragma once
 
+#include <cmath>
+
 #include "planners/geometry.h"
 
 namespace depbench::planners {
@@ -26,6 +28,10 @@ struct RobotGeometry {
 
   /// Half the body width, metres.
   double half_width() const { return 0.5 * width; }
+  /// How far the body's centre is ahead of the axle, metres: (front - rear) / 2.
+  double centre_x() const { return 0.5 * (front - rear); }
+  /// Radius of the disc about the body's centre that holds the body, metres.
+  double disc_radius() const { return std::hypot(0.5 * (front + rear), half_width()); }
 };
 
 }  // namespace depbench::planners

@@ -311,8 +311,7 @@ PlannerOutput DepPlanner::Emit(const PlannerInput& in, const Vec2& target, bool 
   const double bearing = d.norm() > 1e-9 ? WrapAngle(std::atan2(d.y(), d.x()) - in.pose.theta)
                                          : 0.0;
   // A target behind: forward speed would only carry the robot away from it (docs/dep.md).
-  rotating_ = std::abs(bearing) > (rotating_ ? config_.align_angle : turn_threshold);
-  out.motion = rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
+  out.motion = TurnOrTrack(bearing, config_.align_angle, turn_threshold, &rotating_);
   diagnostics_.mode = mode;
   diagnostics_.SetScalar("bearing", bearing);
   diagnostics_.SetScalar("goal_visible", goal_visible_ ? 1.0 : 0.0);

@@ -84,11 +84,7 @@ class DwaPlanner final : public Planner {
 
   PlannerOutput Stop(const Pose2& pose, const char* mode) {
     diag_.mode = mode;
-    PlannerOutput out;
-    out.target = IsFinite(pose) ? pose.position() : Vec2::Zero();
-    out.motion = Motion::kStop;
-    out.speed_cap_mps = 0.0;
-    return out;
+    return StopOutput(pose);
   }
   double Period(const PlannerInput& in);
   // The points within `reach` of the axle, binned by distance from (origin_x, 0).
@@ -200,11 +196,9 @@ PlannerOutput DwaPlanner::Plan(const PlannerInput& given) {
   diag_.Clear();
   const RobotGeometry& robot = in.robot;
   const DriveLimits& lim = in.limits;
-  if (!IsFinite(in.pose) || !IsFinite(in.goal) || !IsFinite(robot.lidar_mount) ||
-      !Positive(robot.wheel_radius) || !Positive(robot.axle_track) || !Positive(robot.width) ||
-      !std::isfinite(robot.front) || !std::isfinite(robot.rear) ||
-      robot.front + robot.rear <= 0.0 || !Positive(lim.wheel_max_speed) ||
-      !Positive(lim.wheel_max_accel) || !Positive(lim.control_period_s)) {
+  if (!HasValidPoseAndBody(in) || !Positive(robot.wheel_radius) || !Positive(robot.axle_track) ||
+      !Positive(lim.wheel_max_speed) || !Positive(lim.wheel_max_accel) ||
+      !Positive(lim.control_period_s)) {
     return Stop(in.pose, "bad-input");
   }
   if (in.scan.size() == 0) return Stop(in.pose, "no-scan");  // nothing seen, nothing known free

@@ -36,8 +36,6 @@ const std::array<Field<FtgConfig>, 7> kFtgFields = {{
         "turning on the spot ends once the target is this close to the heading"),
 }};
 
-bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
-
 using ftg::Gap;
 
 class FtgPlanner final : public Planner {
@@ -64,16 +62,11 @@ class FtgPlanner final : public Planner {
  private:
   PlannerOutput Stop(const Pose2& pose, const char* mode) {
     diag_.mode = mode;
-    PlannerOutput out;
-    out.target = IsFinite(pose) ? pose.position() : Vec2::Zero();
-    out.motion = Motion::kStop;
-    out.speed_cap_mps = 0.0;
-    return out;
+    return StopOutput(pose);
   }
   Motion TurnOrTrack(double bearing) {
-    rotating_ = std::abs(bearing) >
-                (rotating_ ? config_.align_angle : config_.rotate_in_place_angle);
-    return rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
+    return planners::TurnOrTrack(bearing, config_.align_angle, config_.rotate_in_place_angle,
+                                 &rotating_);
   }
   // The gaps across the field of view: 1 in a gap, 2 in the maximum gap, 0 blocked.
   void Publish(const Pose2& centre, int max_gap) {
@@ -115,17 +108,13 @@ PlannerOutput FtgPlanner::Plan(const PlannerInput& given) {
   const PlannerInput in = FullCircleInput(given, &full_circle);
   diag_.Clear();
   const RobotGeometry& robot = in.robot;
-  if (!IsFinite(in.pose) || !IsFinite(in.goal) || !IsFinite(robot.lidar_mount) ||
-      !Positive(robot.width) || !std::isfinite(robot.front) || !std::isfinite(robot.rear) ||
-      robot.front + robot.rear <= 0.0) {
-    return Stop(in.pose, "bad-input");
-  }
+  if (!HasValidPoseAndBody(in)) return Stop(in.pose, "bad-input");
   if (in.scan.size() == 0) return Stop(in.pose, "no-scan");
 
   // The robot as a point at the body's centre; obstacles grow by the disc that holds the body.
-  const double centre_x = 0.5 * (robot.front - robot.rear);
+  const double centre_x = robot.centre_x();
   const Pose2 centre = Compose(in.pose, Pose2{centre_x, 0.0, 0.0});
-  const double r_s = std::hypot(0.5 * (robot.front + robot.rear), robot.half_width()) + config_.d_s;
+  const double r_s = robot.disc_radius() + config_.d_s;
   points_.Update(in.scan, robot.lidar_mount);
   obstacles_.clear();
   for (const Vec2& p : points_.points()) {
@@ -144,10 +133,6 @@ PlannerOutput FtgPlanner::Plan(const PlannerInput& given) {
   const double phi_goal = goal_range > 0.0 ? std::atan2(goal.y(), goal.x()) : 0.0;
   diag_.SetScalar("d_min", std::isfinite(d_min) ? d_min : config_.d_max);
   diag_.SetScalar("phi_goal", phi_goal);
-  const auto bearing_from_axle = [&](const Vec2& target) {
-    const Vec2 l = ToLocal(in.pose, target);
-    return (l.x() == 0.0 && l.y() == 0.0) ? 0.0 : std::atan2(l.y(), l.x());
-  };
 
   PlannerOutput out;
   // Ours: no obstacle within the goal's distance plus the robot's radius, so nothing can be
@@ -158,7 +143,7 @@ PlannerOutput FtgPlanner::Plan(const PlannerInput& given) {
     out.target_is_goal = true;
     diag_.points[2].Add(out.target);
     diag_.SetScalar("phi_final", phi_goal);
-    out.motion = TurnOrTrack(bearing_from_axle(out.target));
+    out.motion = TurnOrTrack(BearingFrom(in.pose, out.target));
     return out;
   }
   if (max_gap < 0) {
@@ -190,7 +175,7 @@ PlannerOutput FtgPlanner::Plan(const PlannerInput& given) {
   diag_.mode = "gap";
   out.target = At(centre, phi_final, config_.lookahead);
   diag_.points[2].Add(out.target);
-  out.motion = TurnOrTrack(bearing_from_axle(out.target));
+  out.motion = TurnOrTrack(BearingFrom(in.pose, out.target));
   return out;
 }
 

@@ -44,8 +44,6 @@ const std::array<Field<VfhPlusConfig>, 13> kVfhPlusFields = {{
         F::kOurs, "turning on the spot ends once the target is this close to the heading"),
 }};
 
-bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
-
 // The scan's mean angular spacing between consecutive beams, radians (2 pi / N for a full
 // circle); 0 when fewer than two beams have finite angles.
 double BeamSpacing(const Scan& scan) {
@@ -90,16 +88,11 @@ class VfhPlusPlanner final : public Planner {
  private:
   PlannerOutput Stop(const Pose2& pose, const char* mode) {
     diag_.mode = mode;
-    PlannerOutput out;
-    out.target = IsFinite(pose) ? pose.position() : Vec2::Zero();
-    out.motion = Motion::kStop;
-    out.speed_cap_mps = 0.0;
-    return out;
+    return StopOutput(pose);
   }
   Motion TurnOrTrack(double bearing) {
-    rotating_ = std::abs(bearing) >
-                (rotating_ ? config_.align_angle : config_.rotate_in_place_angle);
-    return rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
+    return planners::TurnOrTrack(bearing, config_.align_angle, config_.rotate_in_place_angle,
+                                 &rotating_);
   }
   void Publish(const Pose2& centre) {
     const double alpha = 2.0 * kPi / config_.sectors;
@@ -135,19 +128,15 @@ PlannerOutput VfhPlusPlanner::Plan(const PlannerInput& given) {
   const PlannerInput in = FullCircleInput(given, &full_circle);
   diag_.Clear();
   const RobotGeometry& robot = in.robot;
-  if (!IsFinite(in.pose) || !IsFinite(in.goal) || !IsFinite(robot.lidar_mount) ||
-      !Positive(robot.width) || !std::isfinite(robot.front) || !std::isfinite(robot.rear) ||
-      robot.front + robot.rear <= 0.0) {
-    return Stop(in.pose, "bad-input");
-  }
+  if (!HasValidPoseAndBody(in)) return Stop(in.pose, "bad-input");
   if (in.scan.size() == 0) return Stop(in.pose, "no-scan");
   const int n = config_.sectors;
   const double alpha = 2.0 * kPi / n;
 
   // The histogram's centre: the middle of the body, (front - rear) / 2 ahead of the axle.
-  const double centre_x = 0.5 * (robot.front - robot.rear);
+  const double centre_x = robot.centre_x();
   const Pose2 centre = Compose(in.pose, Pose2{centre_x, 0.0, 0.0});
-  const double r_r = std::hypot(0.5 * (robot.front + robot.rear), robot.half_width());
+  const double r_r = robot.disc_radius();
   const double r_rs = r_r + config_.d_s;
   const double theta = in.pose.theta;
 
@@ -190,10 +179,6 @@ PlannerOutput VfhPlusPlanner::Plan(const PlannerInput& given) {
   const auto along = [&](double dir, double dist) {
     return Vec2(centre.x + dist * std::cos(dir), centre.y + dist * std::sin(dir));
   };
-  const auto bearing_from_axle = [&](const Vec2& target) {
-    const Vec2 l = ToLocal(in.pose, target);
-    return (l.x() == 0.0 && l.y() == 0.0) ? 0.0 : std::atan2(l.y(), l.x());
-  };
   PlannerOutput out;
   if (candidates_.empty()) {
     // Every direction masked: turn on the spot toward the least dense sector (ours).
@@ -230,7 +215,7 @@ PlannerOutput VfhPlusPlanner::Plan(const PlannerInput& given) {
     out.target = along(dir, config_.lookahead);
   }
   diag_.points[1].Add(out.target);
-  out.motion = TurnOrTrack(bearing_from_axle(out.target));
+  out.motion = TurnOrTrack(BearingFrom(in.pose, out.target));
   return out;
 }
 

@@ -140,9 +140,8 @@ Motion VphPlanner::TurnOrTrack(double bearing) {
     rotating_ = false;
     return Motion::kTrack;
   }
-  rotating_ = std::abs(bearing) >
-              (rotating_ ? config_.align_angle : config_.rotate_in_place_angle);
-  return rotating_ ? Motion::kRotateInPlace : Motion::kTrack;
+  return planners::TurnOrTrack(bearing, config_.align_angle, config_.rotate_in_place_angle,
+                               &rotating_);
 }
 
 void VphPlanner::EstimateSpeed(const Pose2& pose, double time_s) {
@@ -166,18 +165,12 @@ PlannerOutput VphPlanner::Plan(const PlannerInput& given) {
   if (!IsFinite(in.pose) || !IsFinite(in.goal) || !IsFinite(robot.lidar_mount) ||
       !std::isfinite(radius) || radius <= 0.0) {
     diag_.mode = "bad-input";
-    out.target = IsFinite(in.pose) ? in.pose.position() : Vec2::Zero();
-    out.motion = Motion::kStop;
-    out.speed_cap_mps = 0.0;
-    return out;
+    return StopOutput(in.pose);
   }
   const int n = static_cast<int>(in.scan.size());
   if (n == 0) {  // nothing seen: nothing known to be free
     diag_.mode = "no-scan";
-    out.target = in.pose.position();
-    out.motion = Motion::kStop;
-    out.speed_cap_mps = 0.0;
-    return out;
+    return StopOutput(in.pose);
   }
   EstimateSpeed(in.pose, in.time_s);
   const double d_f = vph::SafetyDistance(config_.d_f, config_.d_f_speed_gain, speed_mps_);
