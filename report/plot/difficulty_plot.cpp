@@ -113,29 +113,16 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
   }
   // Grid, ticks, labels.
   for (int k = 0; k <= 10; k += 2) {
-    const double y = to_px(0.0, k / 10.0).y();
-    scene.Segment({f.left + 0.0, y}, {f.right + 0.0, y}, 1.0 * u, Opaque(plot_internal::kGrid));
-    scene.Segment({f.left - 7.0 * u, y}, {f.left + 0.0, y}, 1.4 * u, Opaque(plot_internal::kFrame));
-    scene.Text({plot_internal::FormatTick(k / 10.0, 0.2), {f.left - 11.0 * u, y},
-                plot_internal::kTickSize * u, plot_colors::kText, HAlign::kRight, VAlign::kMiddle,
-                false});
+    plot_internal::DrawYGridTick(scene, f, to_px(0.0, k / 10.0).y(),
+                                 plot_internal::FormatTick(k / 10.0, 0.2), plot_internal::kGrid, u);
   }
   const double step = plot_internal::NiceStep(x_hi - x_lo, 8);
   for (double x = std::ceil(x_lo / step) * step; x <= x_hi + 1e-9 * step; x += step) {
-    const double px = to_px(x, 0).x();
-    scene.Segment({px, f.top + 0.0}, {px, f.bottom + 0.0}, 1.0 * u, Opaque(plot_internal::kGrid));
-    scene.Segment({px, f.bottom + 0.0}, {px, f.bottom + 7.0 * u}, 1.4 * u,
-                  Opaque(plot_internal::kFrame));
-    scene.Text({plot_internal::FormatTick(x, step), {px, f.bottom + 11.0 * u},
-                plot_internal::kTickSize * u, plot_colors::kText, HAlign::kCenter, VAlign::kTop,
-                false});
+    plot_internal::DrawXGridTick(scene, f, to_px(x, 0).x(), plot_internal::FormatTick(x, step), u);
   }
-  scene.Text({"difficulty index (mean of the five metrics' z-scores, signed: higher is harder)",
-              {0.5 * (f.left + f.right), f.bottom + 48.0 * u}, plot_internal::kLabelSize * u,
-              plot_colors::kText, HAlign::kCenter, VAlign::kTop, false});
-  scene.Text({"success rate", {f.left - 84.0 * u, 0.5 * (f.top + f.bottom)},
-              plot_internal::kLabelSize * u, plot_colors::kText, HAlign::kCenter,
-              VAlign::kBaseline, true});
+  plot_internal::DrawXAxisTitle(
+      scene, f, "difficulty index (mean of the five metrics' z-scores, signed: higher is harder)", u);
+  plot_internal::DrawYAxisTitle(scene, f, "success rate", u);
 
   // Lines with Wilson bars; planners are spread a little sideways so their bars do not overlap.
   const double dodge = 0.012 * f.width();
@@ -188,9 +175,7 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
   scene.Text({heading, {0.5 * o.width_px, 44.0 * u}, plot_internal::kTitleSize * u,
               plot_colors::kText, HAlign::kCenter, VAlign::kBaseline, false});
 
-  plot_internal::Image image;
-  if (!scene.Render(o.supersample, &image, error)) return false;
-  return plot_internal::EncodePng(image, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, png, error);
 }
 
 }  // namespace depbench::report

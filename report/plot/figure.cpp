@@ -205,5 +205,41 @@ void DrawColorBar(Scene& scene, double x, double y, double w, double h, double t
   }
 }
 
+void DrawXGridTick(Scene& scene, const PixelRect& f, double x, const std::string& label,
+                   double unit) {
+  const double u = unit;
+  scene.Segment({x, f.top + 0.0}, {x, f.bottom + 0.0}, 1.0 * u, Opaque(kGrid));
+  scene.Segment({x, f.bottom + 0.0}, {x, f.bottom + 7.0 * u}, 1.4 * u, Opaque(kFrame));
+  if (label.empty()) return;
+  scene.Text({label, {x, f.bottom + 11.0 * u}, kTickSize * u, plot_colors::kText,
+              HAlign::kCenter, VAlign::kTop, false});
+}
+
+void DrawYGridTick(Scene& scene, const PixelRect& f, double y, const std::string& label,
+                   Rgb grid, double unit) {
+  const double u = unit;
+  scene.Segment({f.left + 0.0, y}, {f.right + 0.0, y}, 1.0 * u, Opaque(grid));
+  scene.Segment({f.left - 7.0 * u, y}, {f.left + 0.0, y}, 1.4 * u, Opaque(kFrame));
+  scene.Text({label, {f.left - 11.0 * u, y}, kTickSize * u, plot_colors::kText, HAlign::kRight,
+              VAlign::kMiddle, false});
+}
+
+void DrawXAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit) {
+  scene.Text({title, {0.5 * (f.left + f.right), f.bottom + 48.0 * unit}, kLabelSize * unit,
+              plot_colors::kText, HAlign::kCenter, VAlign::kTop, false});
+}
+
+void DrawYAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit) {
+  scene.Text({title, {f.left - 84.0 * unit, 0.5 * (f.top + f.bottom)}, kLabelSize * unit,
+              plot_colors::kText, HAlign::kCenter, VAlign::kBaseline, true});
+}
+
+bool RenderPng(const Scene& scene, int supersample, std::vector<unsigned char>* png,
+               std::string* error) {
+  Image image;
+  if (!scene.Render(supersample, &image, error)) return false;
+  return EncodePng(image, png, error);
+}
+
 }  // namespace plot_internal
 }  // namespace depbench::report

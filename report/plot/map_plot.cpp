@@ -462,9 +462,7 @@ bool Render(const sim::Scenario& scenario, const std::vector<const sim::RunRecor
       }
     }
   }
-  plot_internal::Image image;
-  if (!scene.Render(o.supersample, &image, error)) return false;
-  return plot_internal::EncodePng(image, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, png, error);
 }
 
 }  // namespace

@@ -151,31 +151,18 @@ bool RenderTimeSeriesPng(const sim::RunRecord& run, const PlotOptions& o,
     // Grid, ticks and labels.
     const double v_step = plot_internal::NiceStep(r.hi - r.lo, 5);
     for (double t = 0.0; t <= t_end + 1e-9 * t_end; t += t_step) {
-      const double x = to_px(t, 0.0).x();
-      scene.Segment({x, f.top + 0.0}, {x, f.bottom + 0.0}, 1.0 * u, Opaque(plot_internal::kGrid));
-      scene.Segment({x, f.bottom + 0.0}, {x, f.bottom + 7.0 * u}, 1.4 * u,
-                    Opaque(plot_internal::kFrame));
-      if (i == panels - 1) {
-        scene.Text({plot_internal::FormatTick(t, t_step), {x, f.bottom + 11.0 * u},
-                    plot_internal::kTickSize * u, plot_colors::kText, HAlign::kCenter,
-                    VAlign::kTop, false});
-      }
+      // Only the bottom panel's ticks are labelled.
+      plot_internal::DrawXGridTick(scene, f, to_px(t, 0.0).x(),
+                                   i == panels - 1 ? plot_internal::FormatTick(t, t_step) : "", u);
     }
     for (double val = std::ceil(r.lo / v_step) * v_step; val <= r.hi + 1e-9 * v_step;
          val += v_step) {
-      const double y = to_px(0.0, val).y();
-      scene.Segment({f.left + 0.0, y}, {f.right + 0.0, y}, 1.0 * u,
-                    Opaque(std::fabs(val) < 1e-9 * v_step ? Rgb{150, 150, 150}
-                                                         : plot_internal::kGrid));
-      scene.Segment({f.left - 7.0 * u, y}, {f.left + 0.0, y}, 1.4 * u,
-                    Opaque(plot_internal::kFrame));
-      scene.Text({plot_internal::FormatTick(val, v_step), {f.left - 11.0 * u, y},
-                  plot_internal::kTickSize * u, plot_colors::kText, HAlign::kRight,
-                  VAlign::kMiddle, false});
+      // The zero line darker than the grid.
+      plot_internal::DrawYGridTick(
+          scene, f, to_px(0.0, val).y(), plot_internal::FormatTick(val, v_step),
+          std::fabs(val) < 1e-9 * v_step ? Rgb{150, 150, 150} : plot_internal::kGrid, u);
     }
-    scene.Text({labels[i], {f.left - 84.0 * u, 0.5 * (f.top + f.bottom)},
-                plot_internal::kLabelSize * u, plot_colors::kText, HAlign::kCenter,
-                VAlign::kBaseline, true});
+    plot_internal::DrawYAxisTitle(scene, f, labels[i], u);
 
     scene.SetClip(f);
     if (danger[i] > 0.0) {
@@ -218,9 +205,7 @@ bool RenderTimeSeriesPng(const sim::RunRecord& run, const PlotOptions& o,
     scene.RectOutline(f.left, f.top, f.right, f.bottom, 1.4 * u, Opaque(plot_internal::kFrame));
   }
   const PixelRect& last = layout.panels.back();
-  scene.Text({"time [s]", {0.5 * (last.left + last.right), last.bottom + 48.0 * u},
-              plot_internal::kLabelSize * u, plot_colors::kText, HAlign::kCenter, VAlign::kTop,
-              false});
+  plot_internal::DrawXAxisTitle(scene, last, "time [s]", u);
   const std::string title =
       o.title ? *o.title
               : run.scenario + "  \u00b7  " + run.planner + "  \u00b7  " +
@@ -230,9 +215,7 @@ bool RenderTimeSeriesPng(const sim::RunRecord& run, const PlotOptions& o,
               plot_internal::kTitleSize * u, plot_colors::kText, HAlign::kCenter,
               VAlign::kBaseline, false});
 
-  plot_internal::Image image;
-  if (!scene.Render(o.supersample, &image, error)) return false;
-  return plot_internal::EncodePng(image, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, png, error);
 }
 
 }  // namespace depbench::report

@@ -52,6 +52,24 @@ double DrawLegend(Scene& scene, double x, double y, double unit,
 void DrawColorBar(Scene& scene, double x, double y, double width, double height, double t0,
                   double t1, const std::string& label, double unit);
 
+/// A grid line across `f` at x = `x` (final pixels) with its tick below the frame and, unless
+/// `label` is empty, the label under the tick.
+void DrawXGridTick(Scene& scene, const PixelRect& f, double x, const std::string& label,
+                   double unit);
+
+/// A grid line in `grid` across `f` at y = `y` with its tick left of the frame and the label
+/// left of the tick.
+void DrawYGridTick(Scene& scene, const PixelRect& f, double y, const std::string& label,
+                   Rgb grid, double unit);
+
+/// The axis titles of a plot area: below it, and left of it turned a quarter.
+void DrawXAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit);
+void DrawYAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit);
+
+/// Renders `scene` at `supersample` x and encodes it as PNG.
+bool RenderPng(const Scene& scene, int supersample, std::vector<unsigned char>* png,
+               std::string* error);
+
 /// The collision marker: yellow disc, black ring and cross.
 void DrawCollisionMarker(Scene& scene, const Vec2& center, double unit);
 
