@@ -1,26 +1,12 @@
 // The step loop allocates nothing once warm (issue 7): counted through global operator new,
-// which this test program replaces. Box2D's own pools (b2Alloc -> malloc) are not counted.
-#include <atomic>
+// which this test program replaces (tests/common/count_allocations.h).
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
 #include <gtest/gtest.h>
 
 #include "sim/simulation.h"
+#include "tests/common/count_allocations.h"
 #include "tests/sim/sim_test_util.h"
-
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_news.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace depbench::sim {
 namespace {
@@ -34,14 +20,14 @@ TEST(StepLoop, AllocatesNothingOnceWarm) {
   Simulation sim(s, 1);
   sim.SetWheelSetpoints({3.0, 2.5});
   testing::RunSteps(sim, 200);  // warm: first scans published, first contacts made
-  const long before = g_news.load();
+  const long before = test::AllocationCount();
   double sink = 0.0;
   for (int k = 0; k < 4000; ++k) {  // 20 s: drives into the wall and along it
     sim.Step();
     sink += sim.Clearance(2.0);
     if (sim.scan_ready()) sink += sim.TakeScan().ranges[0];
   }
-  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_GT(sim.contacts().count, 0);  // the loop did exercise contacts
   EXPECT_TRUE(std::isfinite(sink));
 }
@@ -70,7 +56,7 @@ TEST(StepLoop, AllocatesNothingOnceWarmWithMovers) {
   Simulation sim(s, 1);
   sim.SetWheelSetpoints({3.0, 2.5});
   testing::RunSteps(sim, 400);
-  const long before = g_news.load();
+  const long before = test::AllocationCount();
   double sink = 0.0;
   for (int k = 0; k < 4000; ++k) {
     sim.Step();
@@ -79,7 +65,7 @@ TEST(StepLoop, AllocatesNothingOnceWarmWithMovers) {
   }
   // A new contact episode with a mover appends to a reserved list; none may reallocate.
   EXPECT_LE(sim.contacts().movers.size(), 16u);
-  EXPECT_EQ(g_news.load() - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
