@@ -7,15 +7,13 @@
 #include <string>
 
 #include "bench/bench_inputs.h"
+#include "bench/plan_timing.h"
 #include "planners/planner.h"
 #include "planners/registry.h"
 
 namespace {
 
-using depbench::planners::DriveLimits;
 using depbench::planners::Planner;
-using depbench::planners::PlannerInput;
-using depbench::planners::Pose2;
 using depbench::planners::RobotGeometry;
 using depbench::planners::Scan;
 using depbench::planners::Twist2;
@@ -27,20 +25,11 @@ void RunPlan(benchmark::State& state, const char* name, const Scan& scan) {
     state.SkipWithError(error.c_str());
     return;
   }
-  const Pose2 pose{1.0, 2.0, 0.4};
-  // Beyond every obstacle, as bench/dep_bench.cpp and bench/vph_bench.cpp place it.
-  const Pose2 goal{8.0, 3.0, 0.0};
-  const RobotGeometry robot;
-  const DriveLimits limits;
-  // Cruising at the PD planners' speed, so DWA's window is a typical one.
-  const Twist2 velocity{0.2, 0.1};
-  double t = 0.0;
-  for (auto _ : state) {
-    t += 1.0 / 5.5;  // one LiDAR revolution per plan, as in a run
-    const PlannerInput in{scan, pose, goal, robot, t, velocity, limits};
-    benchmark::DoNotOptimize(planner->Plan(in));
-    benchmark::ClobberMemory();
-  }
+  // Cruising at the PD planners' speed, so DWA's window is a typical one; one LiDAR
+  // revolution (1 / 5.5 s) per plan, as in a run.
+  depbench::bench::TimePlans(state, *planner, scan, depbench::bench::kPlanPose,
+                             depbench::bench::kPlanGoal, RobotGeometry{}, Twist2{0.2, 0.1},
+                             1.0 / 5.5);
 }
 
 template <const char* kName>

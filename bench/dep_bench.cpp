@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/bench_inputs.h"
+#include "bench/plan_timing.h"
 #include "planners/dep/dep.h"
 #include "planners/dep/dep_steps.h"
 #include "planners/planner.h"
@@ -14,12 +15,9 @@
 
 namespace {
 
-using depbench::planners::DriveLimits;
 using depbench::planners::MakeDepPlanner;
 using depbench::planners::Twist2;
 using depbench::planners::Planner;
-using depbench::planners::PlannerInput;
-using depbench::planners::Pose2;
 using depbench::planners::RobotGeometry;
 using depbench::planners::Scan;
 
@@ -27,22 +25,15 @@ using depbench::bench::ClutterScan;
 using depbench::bench::UScan;
 
 const Twist2 kStill;
-const DriveLimits kLimits;
 
 void RunPlan(benchmark::State& state, const Scan& scan) {
   std::unique_ptr<Planner> planner = MakeDepPlanner();
-  const Pose2 pose{1.0, 2.0, 0.4};
-  const Pose2 goal{8.0, 3.0, 0.0};
-  const RobotGeometry robot;
   std::vector<int> collision;
   std::vector<depbench::planners::dep::Obstacle> obstacles;
   depbench::planners::dep::DetectCollisions(scan, 2.0, &collision);
   depbench::planners::dep::ClusterObstacles(collision, 360, 3, &obstacles);
-  for (auto _ : state) {
-    const PlannerInput in{scan, pose, goal, robot, 0.0, kStill, kLimits};
-    benchmark::DoNotOptimize(planner->Plan(in));
-    benchmark::ClobberMemory();
-  }
+  depbench::bench::TimePlans(state, *planner, scan, depbench::bench::kPlanPose,
+                             depbench::bench::kPlanGoal, RobotGeometry{}, kStill, 0.0);
   state.counters["collision_beams"] = static_cast<double>(collision.size());
   state.counters["obstacles"] = static_cast<double>(obstacles.size());
   state.counters["valid_segments"] =
@@ -59,11 +50,8 @@ void BM_DepPlanCorridorStart(benchmark::State& state) {
   const depbench::sim::Scenario& c = depbench::bench::Corridor();
   const Scan scan = depbench::suites::FirstScan(c, c.seed);
   std::unique_ptr<Planner> planner = MakeDepPlanner();
-  for (auto _ : state) {
-    const PlannerInput in{scan, c.start, c.goal, c.robot.geometry, 0.0, kStill, kLimits};
-    benchmark::DoNotOptimize(planner->Plan(in));
-    benchmark::ClobberMemory();
-  }
+  depbench::bench::TimePlans(state, *planner, scan, c.start, c.goal, c.robot.geometry, kStill,
+                             0.0);
   state.counters["candidates"] =
       static_cast<double>(planner->diagnostics().FindPoints("candidates")->points.size());
 }

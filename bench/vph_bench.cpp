@@ -8,14 +8,13 @@
 #include <vector>
 
 #include "bench/bench_inputs.h"
+#include "bench/plan_timing.h"
 #include "planners/planner.h"
 #include "planners/vph/vph.h"
 
 namespace {
 
 using depbench::planners::Planner;
-using depbench::planners::PlannerInput;
-using depbench::planners::Pose2;
 using depbench::planners::RobotGeometry;
 using depbench::planners::Scan;
 
@@ -28,17 +27,10 @@ void RunPlan(benchmark::State& state, const Scan& scan, bool clip) {
   depbench::planners::VphConfig config;
   config.clip = clip;
   std::unique_ptr<Planner> planner = depbench::planners::MakeVphPlanner(config);
-  const depbench::planners::Twist2 still;
-  const depbench::planners::DriveLimits limits;
-  const Pose2 pose{1.0, 2.0, 0.4};
   // Beyond every obstacle: valley mode in the clutter and the U, goal mode in the open.
-  const Pose2 goal{8.0, 3.0, 0.0};
-  const RobotGeometry robot;
-  for (auto _ : state) {
-    const PlannerInput in{scan, pose, goal, robot, 0.0, still, limits};
-    benchmark::DoNotOptimize(planner->Plan(in));
-    benchmark::ClobberMemory();
-  }
+  depbench::bench::TimePlans(state, *planner, scan, depbench::bench::kPlanPose,
+                             depbench::bench::kPlanGoal, RobotGeometry{},
+                             depbench::planners::Twist2{}, 0.0);
   const auto& d = planner->diagnostics();
   double valley_beams = 0.0;
   for (double f : d.FindPolar("valleys")->values) valley_beams += f;
