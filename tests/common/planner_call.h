@@ -3,6 +3,8 @@
 // ray-cast from the LiDAR, and a PlannerInput bundle that owns what it refers to.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -120,6 +122,24 @@ inline std::vector<Scan> DegenerateScans() {
   Scan far = UniformScan(360, 1e9);  // beyond range_max: no returns
   out.push_back(far);
   return out;
+}
+
+/// The checks every planner must pass on bad input: a fresh planner from `make` plans twice
+/// (cold, then warm) from `base` on each of DegenerateScans() with finite outputs; an empty
+/// scan (nothing seen, nothing known to be free) and `bad` both stop.
+template <class MakePlanner>
+void ExpectSafeOnBadInput(MakePlanner make, Call base, const Call& bad) {
+  for (const Scan& scan : DegenerateScans()) {
+    auto p = make();
+    base.scan = scan;
+    EXPECT_TRUE(IsFinite(base.Run(*p))) << scan.size();
+    EXPECT_TRUE(IsFinite(base.Run(*p))) << scan.size();
+  }
+  auto p = make();
+  Call c;
+  c.scan = Scan{};
+  EXPECT_EQ(c.Run(*p).motion, planners::Motion::kStop);
+  EXPECT_EQ(bad.Run(*p).motion, planners::Motion::kStop);
 }
 
 }  // namespace depbench::testing

@@ -88,20 +88,9 @@ TEST(FtgPlanner, NoGapTurnsOnTheSpot) {
 }
 
 TEST(FtgPlanner, FiniteOnDegenerateScans) {
-  for (const Scan& scan : testing::DegenerateScans()) {
-    auto p = Ftg();
-    Call c;
-    c.scan = scan;
-    EXPECT_TRUE(IsFinite(c.Run(*p))) << scan.size();
-    EXPECT_TRUE(IsFinite(c.Run(*p))) << scan.size();
-  }
-  auto p = Ftg();
-  Call c;
-  c.scan = Scan{};
-  EXPECT_EQ(c.Run(*p).motion, Motion::kStop);
   Call bad;
   bad.robot.width = testing::kNaN;
-  EXPECT_EQ(bad.Run(*p).motion, Motion::kStop);
+  testing::ExpectSafeOnBadInput(Ftg, Call{}, bad);
 }
 
 // A 270 deg scanner with a post ahead: the same gaps as a full scan would give.

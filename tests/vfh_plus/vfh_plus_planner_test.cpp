@@ -114,21 +114,11 @@ TEST(VfhPlusPlanner, TurningCircleMasksBeyondAnObstacle) {
 }
 
 TEST(VfhPlusPlanner, FiniteOnDegenerateScans) {
-  for (const Scan& scan : testing::DegenerateScans()) {
-    auto p = Vfh();
-    Call c;
-    c.scan = scan;
-    c.velocity = {0.2, 0.0};
-    EXPECT_TRUE(IsFinite(c.Run(*p))) << scan.size();
-    EXPECT_TRUE(IsFinite(c.Run(*p))) << scan.size();
-  }
-  auto p = Vfh();
-  Call c;
-  c.scan = Scan{};
-  EXPECT_EQ(c.Run(*p).motion, Motion::kStop);
+  Call moving;
+  moving.velocity = {0.2, 0.0};
   Call bad;
   bad.goal.x = testing::kInf;
-  EXPECT_EQ(bad.Run(*p).motion, Motion::kStop);
+  testing::ExpectSafeOnBadInput(Vfh, moving, bad);
 }
 
 // Boxed in on every side: no opening, so it turns on the spot.
