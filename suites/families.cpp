@@ -40,6 +40,13 @@ bool Finite(const char* family, const char* key, double value, std::string* erro
   return Check(std::isfinite(value), family, key, value, "a finite number", error);
 }
 
+// The walls of a U or a corridor: at least 1 cm thick, wider apart than the body.
+bool CheckPassage(const char* family, double width, double wall_thickness, std::string* error) {
+  return Check(width > kBodyWidth, family, "width", width, "> 0.8 m, the robot's width", error) &&
+         Check(wall_thickness >= 0.01, family, "wall_thickness", wall_thickness, ">= 0.01 m",
+               error);
+}
+
 sim::Wall MakeWall(std::vector<Vec2> points, double thickness) {
   sim::Wall w;
   w.points = std::move(points);
@@ -197,8 +204,7 @@ bool UShapeParams::Validate(std::string* error) const {
                       {"margin", margin}, {"time_limit", time_limit}}) {
     if (!Finite(f, k, v, error)) return false;
   }
-  return Check(width > kBodyWidth, f, "width", width, "> 0.8 m, the robot's width", error) &&
-         Check(wall_thickness >= 0.01, f, "wall_thickness", wall_thickness, ">= 0.01 m", error) &&
+  return CheckPassage(f, width, wall_thickness, error) &&
          // The body's front (0.65 m ahead of the axle) must not touch the closed end, and
          // its rear (0.15 m) must be inside the U.
          Check(start_offset > 0.7, f, "start_offset", start_offset,
@@ -219,8 +225,7 @@ bool LCorridorParams::Validate(std::string* error) const {
                       {"back_room", back_room}, {"time_limit", time_limit}}) {
     if (!Finite(f, k, v, error)) return false;
   }
-  return Check(width > kBodyWidth, f, "width", width, "> 0.8 m, the robot's width", error) &&
-         Check(wall_thickness >= 0.01, f, "wall_thickness", wall_thickness, ">= 0.01 m", error) &&
+  return CheckPassage(f, width, wall_thickness, error) &&
          Check(back_room > 0.2, f, "back_room", back_room,
                "> 0.2 m: the body reaches 0.15 m behind the axle", error) &&
          Check(leg1_length > 0.5 * width + 0.7, f, "leg1_length", leg1_length,
