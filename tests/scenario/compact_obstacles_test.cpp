@@ -6,23 +6,13 @@
 #include <variant>
 
 #include "sim/scenario_io.h"
+#include "tests/scenario/load_helpers.h"
 
 namespace depbench::sim {
 namespace {
 
-Scenario LoadOk(const std::string& yaml) {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(LoadScenarioString(yaml, "c.yaml", &s, &error)) << error;
-  return s;
-}
-
-std::string LoadError(const std::string& yaml) {
-  Scenario s;
-  std::string error;
-  EXPECT_FALSE(LoadScenarioString(yaml, "c.yaml", &s, &error)) << yaml;
-  return error;
-}
+using testing::LoadError;
+using testing::LoadOk;
 
 std::string World(const std::string& obstacles) {
   if (obstacles.empty()) return "name: c\nworld:\n  bounds: {min: [-1, -5], max: [10, 6]}\nstart: {x: 0, y: 0}\ngoal: {x: 9, y: 0}\n";
@@ -59,18 +49,18 @@ TEST(CompactObstacles, MessagesPointAtTheCentre) {
                             "    - {type: circles, radius: 0.3,\n"
                             "       centers: [[3, 2],\n"
                             "                 [0.5, 0]]}\n")),
-            "c.yaml:8:18: world.obstacles[2]: overlaps the robot at the start pose (allowed: at "
+            "t.yaml:8:18: world.obstacles[2]: overlaps the robot at the start pose (allowed: at "
             "least 0.005 m clearance)");
   // A plain obstacle after a compact entry keeps its own keys' positions.
   EXPECT_EQ(LoadError(World("    - {type: circles, radius: 0.3, centers: [[3, 2], [4, 2]]}\n"
                             "    - {type: box, center: [5, 5], size: [0.001, 1]}\n")),
-            "c.yaml:6:42: world.obstacles[2].size[0]: must be in [0.01, 2000] m, got 0.001");
+            "t.yaml:6:42: world.obstacles[2].size[0]: must be in [0.01, 2000] m, got 0.001");
   EXPECT_EQ(LoadError(World("    - {type: circles, centers: [[3, 2]]}\n")),
-            "c.yaml:5:7: world.obstacles[0].radius: missing (circles need it)");
+            "t.yaml:5:7: world.obstacles[0].radius: missing (circles need it)");
   EXPECT_EQ(LoadError(World("    - {type: boxes, size: [1, 1], centers: []}\n")),
-            "c.yaml:5:44: world.obstacles[0].centers: must list at least one centre [x, y]");
+            "t.yaml:5:44: world.obstacles[0].centers: must list at least one centre [x, y]");
   EXPECT_NE(LoadError(World("    - {type: boxes, size: [1, 1], radius: 1, centers: [[3, 3]]}\n"))
-                .find("c.yaml:5:35: world.obstacles[0].radius: unknown key"),
+                .find("t.yaml:5:35: world.obstacles[0].radius: unknown key"),
             std::string::npos);
 }
 
@@ -87,9 +77,9 @@ TEST(PlotView, ReadsWritesAndIsChecked) {
   ASSERT_TRUE(LoadScenarioString(yaml, "w.yaml", &back, &error)) << error;
   EXPECT_EQ(WriteScenarioYaml(back), yaml);
   EXPECT_EQ(LoadError(World("") + "plot:\n  view: {min: [4, 0], max: [1, 1]}\n"),
-            "c.yaml:7:9: plot.view: min must be below max in x and in y, got min [4, 0], max [1, 1]");
+            "t.yaml:7:9: plot.view: min must be below max in x and in y, got min [4, 0], max [1, 1]");
   EXPECT_NE(LoadError(World("") + "plot:\n  veiw: {min: [4, 0], max: [1, 1]}\n")
-                .find("c.yaml:7:3: plot.veiw: unknown key (known here: view)"),
+                .find("t.yaml:7:3: plot.veiw: unknown key (known here: view)"),
             std::string::npos);
 }
 

@@ -7,6 +7,7 @@
 
 #include "report/scenario_json.h"
 #include "sim/scenario_io.h"
+#include "tests/scenario/load_helpers.h"
 
 namespace depbench::sim {
 namespace {
@@ -26,19 +27,8 @@ const char* kMinimal =
     "planner: direct\n"
     "goal: {x: 3, y: 1}\n";
 
-Scenario LoadOk(const std::string& yaml) {
-  Scenario s;
-  std::string error;
-  EXPECT_TRUE(LoadScenarioString(yaml, "t.yaml", &s, &error)) << error;
-  return s;
-}
-
-std::string LoadError(const std::string& yaml) {
-  Scenario s;
-  std::string error;
-  EXPECT_FALSE(LoadScenarioString(yaml, "t.yaml", &s, &error)) << yaml;
-  return error;
-}
+using testing::LoadError;
+using testing::LoadOk;
 
 TEST(ScenarioLoad, FullFileHasEveryValue) {
   Scenario s;
