@@ -32,12 +32,9 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-class Cli : public ::testing::Test {
+class Cli : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override {
-    dir_ = depbench::test::FreshTestDir("depbench_cli");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  Cli() : FreshDirTest("depbench_cli") {}
 
   Result Run(const std::string& args) {
     const fs::path out = dir_ / "stdout.txt";
@@ -56,8 +53,6 @@ class Cli : public ::testing::Test {
   std::string Scenario(const std::string& name) const {
     return std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(Cli, ListPlannersNamesEveryPlannerOnALine) {

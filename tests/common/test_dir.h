@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 namespace depbench::test {
 
@@ -21,5 +22,16 @@ inline std::filesystem::path FreshTestDir(const std::string& prefix) {
   std::filesystem::create_directories(dir);
   return dir;
 }
+
+/// A fixture with a fresh folder `dir_` per test (FreshTestDir(prefix)), removed after it.
+class FreshDirTest : public ::testing::Test {
+ protected:
+  explicit FreshDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override { dir_ = FreshTestDir(prefix_); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string prefix_;
+  std::filesystem::path dir_;
+};
 
 }  // namespace depbench::test

@@ -119,11 +119,9 @@ TEST(MoverMetrics, EdgeCases) {
   }
 }
 
-class MoverRunFiles : public ::testing::Test {
+class MoverRunFiles : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override { dir_ = test::FreshTestDir("depbench_movers"); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  MoverRunFiles() : FreshDirTest("depbench_movers") {}
 };
 
 // A cart crossing in front of the robot, read back from its files: the track, the contacts

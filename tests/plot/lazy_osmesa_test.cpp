@@ -79,13 +79,9 @@ Child RunChild(const std::string& test, const std::string& env, const fs::path& 
   return c;
 }
 
-class LazyOsMesa : public ::testing::Test {
+class LazyOsMesa : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override {
-    dir_ = depbench::test::FreshTestDir("depbench_lazy_osmesa");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  LazyOsMesa() : FreshDirTest("depbench_lazy_osmesa") {}
 };
 
 // --- children: each runs alone in a fresh process started by a parent test below ---

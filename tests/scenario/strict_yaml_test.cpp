@@ -24,11 +24,9 @@ YAML::Node Scalar(const std::string& text) {
   return root["v"];
 }
 
-class StrictYamlFiles : public ::testing::Test {
+class StrictYamlFiles : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override { dir_ = depbench::test::FreshTestDir("depbench_strict_yaml"); }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  StrictYamlFiles() : FreshDirTest("depbench_strict_yaml") {}
 };
 
 TEST_F(StrictYamlFiles, DevicesFifosAndFoldersAreRefusedWithoutReading) {

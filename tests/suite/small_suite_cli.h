@@ -35,17 +35,16 @@ vary:
   obstacles: {x: 0.05, y: 0.05}
 )";
 
-class SmallSuiteCli : public ::testing::Test {
+class SmallSuiteCli : public FreshDirTest {
  protected:
   /// `prefix` names the test folder (FreshTestDir).
-  explicit SmallSuiteCli(std::string prefix) : prefix_(std::move(prefix)) {}
+  explicit SmallSuiteCli(std::string prefix) : FreshDirTest(std::move(prefix)) {}
 
   void SetUp() override {
-    dir_ = FreshTestDir(prefix_);
+    FreshDirTest::SetUp();
     suite_ = (dir_ / "small.yaml").string();
     std::ofstream(suite_) << kSmallSuite;
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   /// Runs `depbench ARGS`; its exit code, or -1 when it did not exit.
   int Cli(const std::string& args) {
@@ -62,8 +61,6 @@ class SmallSuiteCli : public ::testing::Test {
     return s;
   }
 
-  std::string prefix_;
-  std::filesystem::path dir_;
   std::string suite_;  // the small suite's file
 };
 

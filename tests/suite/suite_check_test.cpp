@@ -129,11 +129,9 @@ TEST(SuiteCheck, UpFrontWorkDoesNotGrowWithTheTrials) {
   EXPECT_NE(error.find("a sweep of 1001 values (allowed: at most 1000"), std::string::npos) << error;
 }
 
-class SuiteFolders : public ::testing::Test {
+class SuiteFolders : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override { dir_ = depbench::test::FreshTestDir("depbench_suite_folders"); }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
+  SuiteFolders() : FreshDirTest("depbench_suite_folders") {}
 };
 
 TEST_F(SuiteFolders, RunsAreNeverWrittenThroughALink) {

@@ -101,11 +101,9 @@ nlohmann::json Difficulty(double tortuosity) {
           {"dispersion", 1.0}, {"characteristic_dimension_m", 4.0}, {"tortuosity", tortuosity}};
 }
 
-class SummaryDir : public ::testing::Test {
+class SummaryDir : public depbench::test::FreshDirTest {
  protected:
-  void SetUp() override { dir_ = depbench::test::FreshTestDir("depbench_summary"); }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
+  SummaryDir() : FreshDirTest("depbench_summary") {}
 };
 
 TEST_F(SummaryDir, DifficultyBinsByHand) {
