@@ -412,7 +412,11 @@ std::string SuiteCpuGroupTable(const json& groups) {
 
 }  // namespace
 
-std::string EscapeHtml(std::string_view text) {
+namespace {
+
+// The five markup characters as entities, the apostrophe as `apostrophe`; with `xml`, the
+// control characters XML 1.0 cannot hold are dropped.
+std::string EscapeMarkup(std::string_view text, const char* apostrophe, bool xml) {
   std::string out;
   out.reserve(text.size());
   for (char c : text) {
@@ -421,12 +425,20 @@ std::string EscapeHtml(std::string_view text) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '\'': out += apostrophe; break;
+      default:
+        if (xml && static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') break;
+        out += c;
     }
   }
   return out;
 }
+
+}  // namespace
+
+std::string EscapeHtml(std::string_view text) { return EscapeMarkup(text, "&#39;", false); }
+
+std::string EscapeXml(std::string_view text) { return EscapeMarkup(text, "&apos;", true); }
 
 std::string Base64Encode(std::span<const unsigned char> bytes) {
   static constexpr char kAlphabet[] =

@@ -126,6 +126,11 @@ bool WriteSuiteReportHtml(const std::string& path, const nlohmann::json& summary
 /// Text for HTML content and attribute values: & < > " ' replaced by entities.
 std::string EscapeHtml(std::string_view text);
 
+/// Text for XML 1.0 content and attribute values (JUnit files): & < > " ' replaced by
+/// entities (&apos; for '), the control characters XML 1.0 cannot hold (below 0x20 but tab
+/// and newline) dropped.
+std::string EscapeXml(std::string_view text);
+
 /// RFC 4648 base64 with the standard alphabet and '=' padding.
 std::string Base64Encode(std::span<const unsigned char> bytes);
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "planners/error.h"
+#include "report/html.h"
 #include "report/suite_summary.h"
 #include "sim/strict_yaml.h"
 
@@ -247,22 +248,6 @@ std::string GateTable(const std::vector<GateResult>& results) {
   return out;
 }
 
-std::string XmlEscape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') break;  // not XML 1.0
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string GateJUnitXml(const std::vector<GateResult>& results, const std::string& suite_name) {
   int failures = 0;
@@ -270,17 +255,17 @@ std::string GateJUnitXml(const std::vector<GateResult>& results, const std::stri
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += "<testsuites name=\"depbench\" tests=\"" + std::to_string(results.size()) +
          "\" failures=\"" + std::to_string(failures) + "\">\n";
-  out += "  <testsuite name=\"" + XmlEscape("depbench.check." + suite_name) + "\" tests=\"" +
+  out += "  <testsuite name=\"" + report::EscapeXml("depbench.check." + suite_name) + "\" tests=\"" +
          std::to_string(results.size()) + "\" failures=\"" + std::to_string(failures) +
          "\" errors=\"0\">\n";
   for (const GateResult& r : results) {
-    out += "    <testcase classname=\"" + XmlEscape(r.planner) + "\" name=\"" +
-           XmlEscape(r.planner + "/" + r.scenario) + "\"";
+    out += "    <testcase classname=\"" + report::EscapeXml(r.planner) + "\" name=\"" +
+           report::EscapeXml(r.planner + "/" + r.scenario) + "\"";
     if (r.passed) {
       out += "/>\n";
     } else {
-      out += ">\n      <failure message=\"" + XmlEscape(r.reason) + "\" type=\"regression\">" +
-             XmlEscape(r.reason) + "</failure>\n    </testcase>\n";
+      out += ">\n      <failure message=\"" + report::EscapeXml(r.reason) + "\" type=\"regression\">" +
+             report::EscapeXml(r.reason) + "</failure>\n    </testcase>\n";
     }
   }
   out += "  </testsuite>\n</testsuites>\n";

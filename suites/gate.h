@@ -69,7 +69,4 @@ std::string GateTable(const std::vector<GateResult>& results);
 /// name planner/scenario), a <failure> with the reason for each regressed group. Escaped.
 std::string GateJUnitXml(const std::vector<GateResult>& results, const std::string& suite_name);
 
-/// &, <, >, ", ' as XML entities; control characters other than tab/newline dropped.
-std::string XmlEscape(std::string_view text);
-
 }  // namespace depbench::suites

@@ -134,6 +134,12 @@ TEST(EscapeHtml, ReplacesTheFiveSpecialCharacters) {
   EXPECT_EQ(EscapeHtml("plain"), "plain");
 }
 
+TEST(EscapeXml, ReplacesTheFiveAndDropsWhatXmlCannotHold) {
+  EXPECT_EQ(EscapeXml("a<b & c>\"d\" 'e'"), "a&lt;b &amp; c&gt;&quot;d&quot; &apos;e&apos;");
+  // Tab and newline stay; other control characters have no place in XML 1.0.
+  EXPECT_EQ(EscapeXml("x\ty\nz\x01\x1f!"), "x\ty\nz!");
+}
+
 // ---- the run page ----
 
 // A 10 x 5 m room with one box; the robot drives straight along y from x = 1 to x = 9.
