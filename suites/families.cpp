@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "planners/error.h"
 #include "report/shortest_path.h"
@@ -38,6 +40,15 @@ bool Check(bool ok, const char* family, const char* key, double value, const cha
 
 bool Finite(const char* family, const char* key, double value, std::string* error) {
   return Check(std::isfinite(value), family, key, value, "a finite number", error);
+}
+
+// Every (key, value) finite, else the first that is not named.
+bool AllFinite(const char* family, std::initializer_list<std::pair<const char*, double>> values,
+               std::string* error) {
+  for (const auto& [key, value] : values) {
+    if (!Finite(family, key, value, error)) return false;
+  }
+  return true;
 }
 
 // The walls of a U or a corridor: at least 1 cm thick, wider apart than the body.
@@ -199,12 +210,10 @@ bool Apply(const std::string& family, const std::vector<Binding>& bindings,
 
 bool UShapeParams::Validate(std::string* error) const {
   constexpr const char* f = "u_shape";
-  for (auto [k, v] : {std::pair{"depth", depth}, {"width", width}, {"wall_thickness", wall_thickness},
-                      {"start_offset", start_offset}, {"goal_distance", goal_distance},
-                      {"margin", margin}, {"time_limit", time_limit}}) {
-    if (!Finite(f, k, v, error)) return false;
-  }
-  return CheckPassage(f, width, wall_thickness, error) &&
+  return AllFinite(f, {{"depth", depth}, {"width", width}, {"wall_thickness", wall_thickness},
+                       {"start_offset", start_offset}, {"goal_distance", goal_distance},
+                       {"margin", margin}, {"time_limit", time_limit}}, error) &&
+         CheckPassage(f, width, wall_thickness, error) &&
          // The body's front (0.65 m ahead of the axle) must not touch the closed end, and
          // its rear (0.15 m) must be inside the U.
          Check(start_offset > 0.7, f, "start_offset", start_offset,
@@ -220,12 +229,10 @@ bool UShapeParams::Validate(std::string* error) const {
 
 bool LCorridorParams::Validate(std::string* error) const {
   constexpr const char* f = "l_corridor";
-  for (auto [k, v] : {std::pair{"width", width}, {"leg1_length", leg1_length},
-                      {"leg2_length", leg2_length}, {"wall_thickness", wall_thickness},
-                      {"back_room", back_room}, {"time_limit", time_limit}}) {
-    if (!Finite(f, k, v, error)) return false;
-  }
-  return CheckPassage(f, width, wall_thickness, error) &&
+  return AllFinite(f, {{"width", width}, {"leg1_length", leg1_length},
+                       {"leg2_length", leg2_length}, {"wall_thickness", wall_thickness},
+                       {"back_room", back_room}, {"time_limit", time_limit}}, error) &&
+         CheckPassage(f, width, wall_thickness, error) &&
          Check(back_room > 0.2, f, "back_room", back_room,
                "> 0.2 m: the body reaches 0.15 m behind the axle", error) &&
          Check(leg1_length > 0.5 * width + 0.7, f, "leg1_length", leg1_length,
@@ -237,14 +244,12 @@ bool LCorridorParams::Validate(std::string* error) const {
 
 bool ClutterParams::Validate(std::string* error) const {
   constexpr const char* f = "clutter";
-  for (auto [k, v] : {std::pair{"size_min", size_min}, {"size_max", size_max},
-                      {"region_x_min", region_x_min}, {"region_x_max", region_x_max},
-                      {"region_y_min", region_y_min}, {"region_y_max", region_y_max},
-                      {"goal_x", goal_x}, {"keep_out", keep_out}, {"margin", margin},
-                      {"time_limit", time_limit}}) {
-    if (!Finite(f, k, v, error)) return false;
-  }
-  return Check(count >= 0 && count <= 500, f, "count", count, "0 to 500", error) &&
+  return AllFinite(f, {{"size_min", size_min}, {"size_max", size_max},
+                       {"region_x_min", region_x_min}, {"region_x_max", region_x_max},
+                       {"region_y_min", region_y_min}, {"region_y_max", region_y_max},
+                       {"goal_x", goal_x}, {"keep_out", keep_out}, {"margin", margin},
+                       {"time_limit", time_limit}}, error) &&
+         Check(count >= 0 && count <= 500, f, "count", count, "0 to 500", error) &&
          Check(size_min > 0.0, f, "size_min", size_min, "> 0 m", error) &&
          Check(size_max >= size_min, f, "size_max", size_max, ">= size_min", error) &&
          Check(region_x_max > region_x_min, f, "region_x_max", region_x_max, "> region_x_min",
@@ -262,12 +267,10 @@ bool ClutterParams::Validate(std::string* error) const {
 
 bool DynamicParams::Validate(std::string* error) const {
   constexpr const char* f = "dynamic";
-  for (auto [k, v] : {std::pair{"radius", radius}, {"speed_min", speed_min}, {"speed_max", speed_max},
-                      {"speed_std", speed_std}, {"length", length}, {"width", width},
-                      {"keep_out", keep_out}, {"time_limit", time_limit}}) {
-    if (!Finite(f, k, v, error)) return false;
-  }
-  return Check(count >= 0 && count <= 100, f, "count", count, "0 to 100", error) &&
+  return AllFinite(f, {{"radius", radius}, {"speed_min", speed_min}, {"speed_max", speed_max},
+                       {"speed_std", speed_std}, {"length", length}, {"width", width},
+                       {"keep_out", keep_out}, {"time_limit", time_limit}}, error) &&
+         Check(count >= 0 && count <= 100, f, "count", count, "0 to 100", error) &&
          Check(radius > 0.0 && radius <= 2.0, f, "radius", radius, "in (0, 2] m", error) &&
          Check(speed_min > 0.0, f, "speed_min", speed_min, "> 0 m/s", error) &&
          Check(speed_max >= speed_min && speed_max <= 10.0, f, "speed_max", speed_max,
