@@ -37,6 +37,8 @@ const std::vector<std::string> kMapFileKeys = {"image",           "resolution", 
                                                "free_thresh",     "mode"};
 // The largest map YAML file read, bytes (map_server's are a few hundred bytes).
 constexpr std::size_t kMaxMapYamlBytes = 64u * 1024u;
+// The largest robot file read, bytes (the bundled ones are 5 to 10 KB with their comments).
+constexpr std::size_t kMaxRobotFileBytes = 256u * 1024u;
 
 std::string Join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -71,7 +73,7 @@ const std::map<std::string, std::vector<std::string>> kStructured = {
     {"", {"planners", "plot"}},
     {"plot", {"view"}},
     {"world", {"bounds", "obstacles", "movers", "map"}},
-    {"robot", {"body_polygon"}},
+    {"robot", {"file", "body_polygon"}},
 };
 
 // Keys that must be present whenever their parent map is (file loading only).
@@ -116,6 +118,9 @@ class Loader {
   Loader(Scenario* s, bool file_mode) : s_(s), file_mode_(file_mode) {}
 
   std::map<std::string, YAML::Mark> marks;
+  /// The robot file read (`robot.file`, "" when none) and the marks of the keys it set.
+  std::string robot_source;
+  std::map<std::string, YAML::Mark> robot_marks;
 
   /// Walks map `node` at `prefix` ("" for the top level) into the scenario.
   void Map(const YAML::Node& node, const std::string& prefix, const YAML::Mark& where) {
@@ -126,13 +131,16 @@ class Loader {
                                      Describe(node));
     }
     const std::vector<std::string> seen = CheckKeys(node, prefix, where);
+    if (prefix.empty()) RobotFileFirst(node, where);
     for (const auto& kv : node) {
       const YAML::Node& k = kv.first;
       const YAML::Node& v = kv.second;
       const std::string key = k.Scalar();
       const std::string path = Join(prefix, key);
       marks[path] = MarkOf(v, MarkOf(k, where));
-      if (path == "world.bounds") {
+      if (path == "robot.file") {
+        continue;  // read first, by RobotFileFirst
+      } else if (path == "world.bounds") {
         s_->world.bounds = MinMax(v, path, marks[path]);
       } else if (path == "plot.view") {
         s_->view = MinMax(v, path, marks[path]);
@@ -476,6 +484,118 @@ class Loader {
     if (type == "box") return box;
     if (type == "circle") return circle;
     return polygon;
+  }
+
+  // ---- Robot files (robots/README.md) ----
+
+  // `robot.file` is read before every other key, so the keys beside it and the scenario's
+  // `lidar` keys override the file's whatever their order in the scenario.
+  void RobotFileFirst(const YAML::Node& root, const YAML::Mark& where) {
+    for (const auto& kv : root) {
+      if (kv.first.Scalar() != "robot" || !kv.second.IsMap()) continue;
+      const YAML::Mark rm = MarkOf(kv.second, MarkOf(kv.first, where));
+      CheckKeys(kv.second, "robot", rm);
+      for (const auto& kv2 : kv.second) {
+        if (kv2.first.Scalar() == "file") RobotFile(kv2.second, MarkOf(kv2.second, rm));
+      }
+    }
+  }
+
+  // A robot file is the whole robot: every key it may hold goes back to its default, then
+  // takes the file's value. The keys a robot file may hold, by section ("" = any key).
+  static const std::vector<std::pair<std::string, std::vector<std::string>>>& RobotFileKeys() {
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> keys = [] {
+      std::vector<std::string> robot = ChildKeys("robot"), lidar = ChildKeys("lidar");
+      robot.erase(std::find(robot.begin(), robot.end(), "file"));
+      lidar.erase(std::find(lidar.begin(), lidar.end(), "caster"));
+      return std::vector<std::pair<std::string, std::vector<std::string>>>{
+          {"robot", robot}, {"lidar", lidar}, {"controller", {"v_com"}},
+          {"odometry", {"ticks_per_rev"}}};
+    }();
+    return keys;
+  }
+
+  void RobotFile(const YAML::Node& v, const YAML::Mark& m) {
+    if (!v.IsScalar() || v.Scalar().empty()) {
+      Throw(m, "robot.file: must be the path of a robot file (robots/README.md), got " +
+                   Describe(v));
+    }
+    const std::string file = Resolve(ScenarioFolder(), v.Scalar());
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) {
+      Throw(m, "robot.file: no such robot file '" + file + "' (allowed: a path relative to the "
+               "scenario's folder, or absolute)");
+    }
+    yaml::Limits limits;
+    limits.max_bytes = kMaxRobotFileBytes;
+    limits.max_depth = 8;
+    limits.what = "robot file";
+    limits.expected = "a map with robot, lidar, controller and odometry keys (robots/README.md)";
+    YAML::Node root;
+    std::string error;
+    if (!yaml::ParseFile(file, limits, &root, &error)) throw OtherFileError{error};
+    std::map<std::string, YAML::Mark> scenario_marks;
+    std::swap(marks, scenario_marks);
+    try {
+      RobotFileKeysIn(root);
+    } catch (const LoadError& e) {
+      throw OtherFileError{yaml::Format(file, e)};  // the robot file's own position
+    }
+    std::swap(marks, scenario_marks);
+    robot_source = file;
+    robot_marks = std::move(scenario_marks);
+  }
+
+  void RobotFileKeysIn(const YAML::Node& root) {
+    const YAML::Mark top = MarkOf(root, YAML::Mark::null_mark());
+    std::vector<std::string> sections;
+    for (const auto& [section, keys] : RobotFileKeys()) sections.push_back(section);
+    if (!root.IsMap()) {
+      Throw(top, "robot file: must be a map with keys " + ListText(sections) + ", got " +
+                     Describe(root));
+    }
+    CheckKeys(root, "", top);
+    const LidarCaster caster = s_->lidar.caster;  // how rays are cast: the scenario's
+    s_->robot = RobotConfig{};
+    s_->lidar = LidarConfig{};
+    s_->lidar.caster = caster;
+    s_->controller.v_com = planners::PdConfig{}.v_com;
+    s_->odometry.ticks_per_rev = OdometryConfig{}.ticks_per_rev;
+    for (const auto& kv : root) {
+      const std::string section = kv.first.Scalar();
+      const YAML::Mark km = MarkOf(kv.first, top);
+      const auto it = std::find_if(RobotFileKeys().begin(), RobotFileKeys().end(),
+                                   [&](const auto& e) { return e.first == section; });
+      if (it == RobotFileKeys().end()) {
+        const std::vector<std::string> top_keys = ChildKeys("");
+        if (std::find(top_keys.begin(), top_keys.end(), section) != top_keys.end()) {
+          Throw(km, section + ": not a robot or sensor key (a robot file holds " +
+                        ListText(sections) + "; set it in the scenario)");
+        }
+        UnknownKey(km, section, section, sections);
+      }
+      const YAML::Mark vm = MarkOf(kv.second, km);
+      marks[section] = vm;
+      if (!kv.second.IsMap()) {
+        Throw(vm, section + ": must be a map with keys " + ListText(it->second) + ", got " +
+                      Describe(kv.second));
+      }
+      CheckKeys(kv.second, section, vm);
+      for (const auto& kv2 : kv.second) {
+        const std::string key = kv2.first.Scalar();
+        if (std::find(it->second.begin(), it->second.end(), key) != it->second.end()) continue;
+        const std::string path = Join(section, key);
+        const YAML::Mark m2 = MarkOf(kv2.first, vm);
+        if (path == "robot.file") Throw(m2, "robot.file: a robot file cannot name another one");
+        const std::vector<std::string> known = ChildKeys(section);
+        if (std::find(known.begin(), known.end(), key) != known.end()) {
+          Throw(m2, path + ": not a property of the robot (a robot file holds " + section +
+                        " keys " + ListText(it->second) + "; set it in the scenario)");
+        }
+        UnknownKey(m2, path, key, it->second);
+      }
+      Map(kv.second, section, vm);
+    }
   }
 
   // ---- Occupancy-grid map (sim/occupancy_map.h) ----
@@ -926,7 +1046,14 @@ bool LoadText(std::string_view yaml, const std::string& source, Scenario* out,
     if (!internal::CheckPlannerName(s.planner, "planner", &why)) {
       Throw(FindMark(loader.marks, why, top), why);
     }
-    if (!s.Validate(&why)) Throw(FindMark(loader.marks, why, top), why);
+    if (!s.Validate(&why)) {
+      // A value the robot file set (and the scenario did not) is blamed in the robot file.
+      const std::string key = why.substr(0, why.find(": "));
+      if (!loader.marks.count(key) && loader.robot_marks.count(key)) {
+        throw OtherFileError{yaml::Format(loader.robot_source, {loader.robot_marks[key], why})};
+      }
+      Throw(FindMark(loader.marks, why, top), why);
+    }
   } catch (const LoadError& e) {
     if (error) *error = yaml::Format(source, e);
     return false;
@@ -1242,6 +1369,13 @@ std::string ScenarioKeysMarkdown() {
       section = sec;
       out += "\n#### " + (sec.empty() ? std::string("Top level") : "`" + sec + "`") + "\n\n";
       out += "| Key | Allowed | Unit | Default | Meaning |\n|---|---|---|---|---|\n";
+      if (sec == "robot") {
+        out += "| `robot.file` | the path of a robot file, relative to the scenario's folder | | "
+               "absent | The robot and its scanner from a file (robots/README.md): its `robot`, "
+               "`lidar`, `controller.v_com` and `odometry.ticks_per_rev` keys, read before "
+               "the scenario's, which override them. Absent: the paper's robot, as "
+               "`robots/paper.yaml`. |\n";
+      }
     }
     std::string def = k.default_value.empty() ? "absent" : k.default_value;
     if (def != "required" && def != "absent") {

@@ -233,6 +233,11 @@ bool Scenario::Validate(std::string* error) const {
     return Fail(error, "odometry.rate_hz: must be at most the physics rate 1/physics.dt = " +
                            Num(physics_hz) + " Hz, got " + Num(odometry.rate_hz));
   }
+  if (!(robot.geometry.front + robot.geometry.rear >= 0.1)) {
+    return Fail(error, "robot.front: the body length front + rear must be at least 0.1 m (as "
+                       "robot.width, the sizes Box2D is tuned for in a moving body), got " +
+                           Num(robot.geometry.front + robot.geometry.rear));
+  }
   if (controller.v_com > robot.wheel_max_speed) {
     return Fail(error, "controller.v_com: must be at most robot.wheel_max_speed (" +
                            Num(robot.wheel_max_speed) + " rad/s), got " + Num(controller.v_com));

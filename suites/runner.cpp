@@ -133,11 +133,14 @@ class WorldMemo {
 };
 
 bool Build(const Suite& suite, std::size_t index, int trial, const FamilyValues* params_at,
-           const std::string& what, SuiteInstance* inst, std::string* error,
+           const std::string& what, int robot, SuiteInstance* inst, std::string* error,
            WorldMemo* memo = nullptr) {
   const SuiteScenario& entry = suite.scenarios[index];
-  const std::string where = entry.where + ": scenario '" + entry.name + "' trial " +
-                            std::to_string(trial) + what + ": ";
+  const std::string where =
+      entry.where + ": scenario '" + entry.name + "'" +
+      (robot >= 0 ? " with robot '" + suite.robots[static_cast<std::size_t>(robot)].name + "'"
+                  : std::string()) +
+      " trial " + std::to_string(trial) + what + ": ";
   inst->scenario_index = index;
   inst->trial = trial;
   inst->seed = TrialSeed(suite.seed, entry.name, trial);
@@ -166,6 +169,11 @@ bool Build(const Suite& suite, std::size_t index, int trial, const FamilyValues*
     base = entry.loaded;
   }
   base.name = entry.name;
+  if (robot >= 0 &&
+      !sim::ApplySetting(&base, "robot.file",
+                         QuotedPath(suite.robots[static_cast<std::size_t>(robot)].file), &why)) {
+    return Fail(error, where + why);
+  }
   for (const auto& [key, value] : entry.settings) {
     if (!sim::ApplySetting(&base, key, value, &why)) return Fail(error, where + "set: " + why);
   }
@@ -331,8 +339,8 @@ std::uint64_t TrialSeed(std::uint64_t suite_seed, const std::string& scenario_na
 }
 
 bool BuildInstance(const Suite& suite, std::size_t scenario_index, int trial,
-                   SuiteInstance* instance, std::string* error) {
-  return Build(suite, scenario_index, trial, nullptr, "", instance, error);
+                   SuiteInstance* instance, std::string* error, int robot) {
+  return Build(suite, scenario_index, trial, nullptr, "", robot, instance, error);
 }
 
 int CheckedTrials(const SuiteScenario& entry) {
@@ -345,40 +353,57 @@ int CheckedTrials(const SuiteScenario& entry) {
       std::max<std::size_t>(kCheckedTrials, longest_values)));
 }
 
-bool CheckSuite(const Suite& suite, std::string* error) {
-  for (std::size_t index : ByName(suite)) {
-    const SuiteScenario& entry = suite.scenarios[index];
-    const int checked = CheckedTrials(entry);
-    for (int trial = 0; trial < checked; ++trial) {
-      SuiteInstance inst;
-      if (!BuildInstance(suite, index, trial, &inst, error)) return false;
-      if (trial == 0) {
-        for (const SuitePlanner& p : suite.planners) {
-          std::string why;
-          if (!sim::CheckPlanner(inst.scenario, p.planner, p.params, &why)) {
-            return Fail(error, entry.where + ": scenario '" + entry.name + "', planner '" +
-                                   p.label + "': " + why);
-          }
+namespace {
+
+// CheckSuite for one scenario entry driven by one robot (-1: the scenario's own).
+bool CheckEntry(const Suite& suite, std::size_t index, int robot, std::string* error) {
+  const SuiteScenario& entry = suite.scenarios[index];
+  const int checked = CheckedTrials(entry);
+  for (int trial = 0; trial < checked; ++trial) {
+    SuiteInstance inst;
+    if (!BuildInstance(suite, index, trial, &inst, error, robot)) return false;
+    if (trial == 0) {
+      for (const SuitePlanner& p : suite.planners) {
+        if (p.robot != robot) continue;
+        std::string why;
+        if (!sim::CheckPlanner(inst.scenario, p.planner, p.params, &why)) {
+          return Fail(error, entry.where + ": scenario '" + entry.name + "', planner '" +
+                                 p.label + "': " + why);
         }
       }
     }
-    // Both ends of every uniform range at once (the trial-0 draws for the rest): a range
-    // whose end is invalid fails here, not hours into the suite.
-    for (const bool high : {false, true}) {
-      FamilyValues ends;
-      std::string what;
-      for (const auto& [name, choice] : entry.params) {
-        if (choice.kind != ParamChoice::Kind::kUniform) continue;
-        ends[name] = high ? choice.hi : choice.lo;
-        what += (what.empty() ? "" : ", ") + name + " = " + Number(ends[name]);
-      }
-      if (ends.empty()) break;
-      SuiteInstance inst;
-      if (!Build(suite, index, 0, &ends, std::string(" with ") + what +
-                     (high ? " (the high ends of their ranges)" : " (the low ends of their ranges)"),
-                 &inst, error)) {
-        return false;
-      }
+  }
+  // Both ends of every uniform range at once (the trial-0 draws for the rest): a range
+  // whose end is invalid fails here, not hours into the suite.
+  for (const bool high : {false, true}) {
+    FamilyValues ends;
+    std::string what;
+    for (const auto& [name, choice] : entry.params) {
+      if (choice.kind != ParamChoice::Kind::kUniform) continue;
+      ends[name] = high ? choice.hi : choice.lo;
+      what += (what.empty() ? "" : ", ") + name + " = " + Number(ends[name]);
+    }
+    if (ends.empty()) break;
+    SuiteInstance inst;
+    if (!Build(suite, index, 0, &ends, std::string(" with ") + what +
+                   (high ? " (the high ends of their ranges)" : " (the low ends of their ranges)"),
+               robot, &inst, error)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool CheckSuite(const Suite& suite, std::string* error) {
+  for (std::size_t index : ByName(suite)) {
+    if (suite.robots.empty()) {
+      if (!CheckEntry(suite, index, -1, error)) return false;
+    }
+    // Each robot builds its own instances: its body must fit where the scenario puts it.
+    for (std::size_t r = 0; r < suite.robots.size(); ++r) {
+      if (!CheckEntry(suite, index, static_cast<int>(r), error)) return false;
     }
   }
   return true;
@@ -519,7 +544,8 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
         io_ok = false;
       } else {
         SuiteInstance inst;
-        if (!Build(suite, job.scenario_index, job.trial, nullptr, "", &inst, &why, &worlds)) {
+        if (!Build(suite, job.scenario_index, job.trial, nullptr, "", planner.robot, &inst, &why,
+                   &worlds)) {
           // Only draws past CheckSuite's can fail here: the run is an error, the suite goes on.
           text = ErrorRunJson(planner, job.scenario, job.trial, inst.seed, "instance: " + why);
         } else {
@@ -556,6 +582,9 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
                                                 metrics, &cpu, report::RunFiles{}, &why);
             }
             j["label"] = planner.label;
+            if (planner.robot >= 0) {
+              j["robot"] = suite.robots[static_cast<std::size_t>(planner.robot)].name;
+            }
             j["trial"] = job.trial;
             text = j.dump() + "\n";
           } catch (const std::exception& e) {
@@ -640,7 +669,22 @@ std::string SuiteFingerprint(const Suite& suite, const std::string& binary) {
     }
     json entry = {{"label", p.label}, {"planner", p.planner}, {"params", params}};
     if (p.recovery) entry["recovery"] = planners::recovery::ToString(*p.recovery);
+    if (p.robot >= 0) entry["robot"] = suite.robots[static_cast<std::size_t>(p.robot)].name;
     s["planners"].push_back(entry);
+  }
+  if (!suite.robots.empty()) {
+    // Each robot by name and by the values its file resolves to: an edited file is a new suite.
+    s["robots"] = json::array();
+    for (const SuiteRobot& r : suite.robots) {
+      sim::Scenario probe;
+      std::string why;
+      sim::ApplySetting(&probe, "robot.file", QuotedPath(r.file), &why);  // loaded once already
+      char hash[17];
+      std::snprintf(hash, sizeof hash, "%016llx",
+                    static_cast<unsigned long long>(Fnv1a64(sim::WriteScenarioYaml(probe))));
+      s["robots"].push_back({{"name", r.name}, {"file", fs::path(r.file).filename().string()},
+                             {"robot_hash", hash}});
+    }
   }
   return json{{"binary", binary}, {"suite", s}}.dump(2) + "\n";
 }

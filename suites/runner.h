@@ -35,11 +35,13 @@ struct SuiteInstance {
 };
 
 /// Builds trial `trial` of scenario entry `scenario_index`: family parameters drawn, family
-/// built, settings applied, noise switched off where asked, jitter applied (redrawn up to
-/// 100 times until Scenario::Validate passes). False with one line (the entry's
-/// file:line:column, the trial, what failed); index, trial and seed are set either way.
+/// built, robot file `suite.robots[robot]` applied (robot >= 0; it replaces the scenario's
+/// robot and sensor), settings applied, noise switched off where asked, jitter applied
+/// (redrawn up to 100 times until Scenario::Validate passes). False with one line (the
+/// entry's file:line:column, the trial, what failed); index, trial and seed are set either
+/// way. The seed does not depend on the robot: every robot meets the same draws.
 bool BuildInstance(const Suite& suite, std::size_t scenario_index, int trial,
-                   SuiteInstance* instance, std::string* error);
+                   SuiteInstance* instance, std::string* error, int robot = -1);
 
 /// Trials of each scenario that CheckSuite builds (all of them when there are fewer), or
 /// more when a `values` list is longer: every listed value is then built once.

@@ -240,6 +240,45 @@ struct Reader {
     return true;
   }
 
+  // `- ../robots/jackal.yaml` or `- {file: ..., name: ...}`; the file is read (strictly)
+  // onto a default scenario, so a bad robot file fails here with its own position.
+  bool ParseRobot(const YAML::Node& n, const std::string& key, SuiteRobot* r) {
+    std::string rel;
+    const YAML::Node file = n.IsMap() ? n["file"] : n;
+    if (n.IsMap()) {
+      if (!yaml::CheckMap(source, n, key, {"file", "name"}, error)) return false;
+      if (!file) return Fail(error, Err(n, key + ".file", "missing (e.g. file: ../../robots/jackal.yaml)"));
+    }
+    const std::string file_key = n.IsMap() ? key + ".file" : key;
+    if (!yaml::GetString(source, file, file_key, &rel, error)) return false;
+    r->file = (fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir) / rel)
+                  .lexically_normal()
+                  .string();
+    r->where = yaml::Where(source, n);
+    r->name = fs::path(rel).stem().string();
+    if (n.IsMap() && n["name"] &&
+        !yaml::GetString(source, n["name"], key + ".name", &r->name, error)) {
+      return false;
+    }
+    if (!yaml::SafeName(r->name)) {
+      return Fail(error, Err(n.IsMap() && n["name"] ? n["name"] : n, key + ".name",
+                             "'" + r->name + "' cannot name a folder (allowed: letters, digits, "
+                             "'_', '-', '.'; give a 'name')"));
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(r->file, ec)) {
+      return Fail(error, Err(file, file_key, "no such robot file '" + r->file + "' (paths are "
+                                             "relative to the suite file's folder)"));
+    }
+    sim::Scenario probe;
+    std::string why;
+    if (!sim::ApplySetting(&probe, "robot.file", QuotedPath(r->file), &why)) {
+      // "--set robot.file: robots/x.yaml:3:10: ..." names the robot file's own position.
+      return Fail(error, Err(file, file_key, "bad robot file: " + why.substr(why.find(": ") + 2)));
+    }
+    return true;
+  }
+
   bool Amplitude(const YAML::Node& n, const std::string& key, double* out) {
     if (!yaml::GetNumber(source, n, key, out, error)) return false;
     if (*out < 0.0) return Fail(error, Err(n, key, "must be >= 0 (an amplitude)"));
@@ -288,7 +327,7 @@ struct Reader {
   bool ParseSuite(const YAML::Node& root, Suite* suite) {
     if (!yaml::CheckMap(source, root, "",
                         {"name", "seed", "trials", "seeds_per_world", "wall_budget_s", "scenarios",
-                         "planners", "vary"},
+                         "planners", "robots", "vary"},
                         error)) {
       return false;
     }
@@ -361,11 +400,51 @@ struct Reader {
       }
       suite->planners.push_back(std::move(p));
     }
+    if (const YAML::Node robots = root["robots"]) {
+      if (!robots.IsSequence() || robots.size() == 0) {
+        return Fail(error, Err(robots, "robots",
+                               "expected a non-empty list of robot files or {file, name}"));
+      }
+      std::set<std::string> robot_names;
+      for (std::size_t i = 0; i < robots.size(); ++i) {
+        SuiteRobot r;
+        const std::string key = "robots[" + std::to_string(i) + "]";
+        if (!ParseRobot(robots[i], key, &r)) return false;
+        if (!robot_names.insert(r.name).second) {
+          return Fail(error, Err(robots[i], key + ".name",
+                                 "robot name '" + r.name + "' used twice (give each a 'name')"));
+        }
+        suite->robots.push_back(std::move(r));
+      }
+      // Every planner label once per robot, named for both.
+      std::vector<SuitePlanner> per_robot;
+      std::set<std::string> robot_labels;
+      for (const SuitePlanner& p : suite->planners) {
+        for (std::size_t r = 0; r < suite->robots.size(); ++r) {
+          SuitePlanner q = p;
+          q.label = p.label + "." + suite->robots[r].name;
+          q.robot = static_cast<int>(r);
+          if (!yaml::SafeName(q.label) || !robot_labels.insert(q.label).second) {
+            return Fail(error, Err(robots[r], "robots[" + std::to_string(r) + "]",
+                                   "label '" + q.label + "' cannot name a folder or is used "
+                                   "twice (rename the planner label or the robot)"));
+          }
+          per_robot.push_back(std::move(q));
+        }
+      }
+      suite->planners = std::move(per_robot);
+    }
     return true;
   }
 };
 
 }  // namespace
+
+std::string QuotedPath(const std::string& path) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << path;
+  return e.c_str();
+}
 
 bool LoadSuiteString(std::string_view text, const std::string& source, const std::string& base_dir,
                      Suite* suite, std::string* error) {

@@ -68,6 +68,19 @@ struct SuitePlanner {
   /// `recovery: none | turn | backup`: the recovery layer's mode for this label's runs
   /// (docs/recovery.md), overriding the scenario's recovery.mode; absent: the scenario's.
   std::optional<planners::recovery::RecoveryMode> recovery;
+  /// Index into Suite::robots of the robot this label drives; -1: each scenario's own robot.
+  int robot = -1;
+};
+
+/// A robot of the suite's `robots` list: every planner label runs once per robot, as label
+/// "<planner label>.<robot name>", on instances with the robot file applied.
+struct SuiteRobot {
+  /// Names the robot in labels: [A-Za-z0-9_.-]+, unique; the file's stem when absent.
+  std::string name;
+  /// The robot file, resolved against the suite file's folder.
+  std::string file;
+  /// "file:line:column" of the entry, for messages found later.
+  std::string where;
 };
 
 /// What changes from trial to trial besides the run seed (which always changes and seeds the
@@ -111,9 +124,15 @@ struct Suite {
   /// "error" and the suite goes on. 0: none.
   double wall_budget_s = kDefaultWallBudgetS;
   std::vector<SuiteScenario> scenarios;
+  /// Planner labels; with `robots`, one per planner entry and robot.
   std::vector<SuitePlanner> planners;
+  /// The `robots` list (robots/README.md); empty: every scenario runs with its own robot.
+  std::vector<SuiteRobot> robots;
   SuiteVariation vary;
 };
+
+/// `path` as a YAML double-quoted scalar, for ApplySetting (a path may hold ": " or "#").
+std::string QuotedPath(const std::string& path);
 
 /// Reads, parses and checks a suite file: syntax, keys, types, ranges, scenario files
 /// (loaded), planner names and parameters (configured once). On failure: false, one line.

@@ -53,9 +53,11 @@ const std::vector<Field> kFields = {
     {"robot.width", DB_REF(robot.geometry.width), DB_IN(0.1, 10.0), "m",
      "Body width, L in Eq. (17). Paper: 0.8. 0.1 to 10 m: the sizes Box2D is tuned for in a "
      "moving body (its manual); narrower, the 2 cm contact skins leave no body."},
-    {"robot.front", DB_REF(robot.geometry.front), DB_IN(0.1, 10.0), "m",
+    {"robot.front", DB_REF(robot.geometry.front), DB_NONNEG(10.0), "m",
      "Axle to front edge. The paper puts the axle at the rear of the 0.8 m body; 0.65 leaves "
-     "0.15 m behind it for hubs and the rear castor. 0.1 to 10 m, as robot.width."},
+     "0.15 m behind it for hubs and the rear castor. 0: the axle at the front edge (a "
+     "TurtleBot3 Burger's is 0.037 m behind it); the length front + rear is at least 0.1 m, "
+     "as robot.width."},
     {"robot.rear", DB_REF(robot.geometry.rear), DB_NONNEG(10.0), "m",
      "Axle to rear edge (front + rear = 0.8 m body length); 0: the axle at the rear edge."},
     {"robot.axle_track", DB_REF(robot.geometry.axle_track), DB_IN(0.1, 10.0), "m",
