@@ -251,7 +251,8 @@ struct Reader {
     }
     const std::string file_key = n.IsMap() ? key + ".file" : key;
     if (!yaml::GetString(source, file, file_key, &rel, error)) return false;
-    r->file = (fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir) / rel)
+    // Absolute: ApplySetting would resolve a relative path against the scenario's folder.
+    r->file = fs::absolute(fs::path(rel).is_absolute() ? fs::path(rel) : fs::path(base_dir) / rel)
                   .lexically_normal()
                   .string();
     r->where = yaml::Where(source, n);

@@ -77,7 +77,7 @@ struct SuitePlanner {
 struct SuiteRobot {
   /// Names the robot in labels: [A-Za-z0-9_.-]+, unique; the file's stem when absent.
   std::string name;
-  /// The robot file, resolved against the suite file's folder.
+  /// The robot file, resolved against the suite file's folder, absolute.
   std::string file;
   /// "file:line:column" of the entry, for messages found later.
   std::string where;
