@@ -243,6 +243,8 @@ TEST_F(RobotFile, EachProblemIsOneLineAtItsFileLineAndColumn) {
 namespace depbench::suites {
 namespace {
 
+namespace fs = std::filesystem;
+
 const std::string kSource = DEPBENCH_SOURCE_DIR;
 
 const char* kTwoRobots =
@@ -292,6 +294,22 @@ TEST(SuiteRobots, EachRobotMeetsTheSameDrawsWithItsOwnBody) {
     EXPECT_DOUBLE_EQ(tb3.scenario.robot.geometry.width, 0.178);
     EXPECT_EQ(tb3.scenario.lidar.range_max, 3.5);
   }
+}
+
+TEST(SuiteRobots, ASuiteNamedByARelativePathFindsItsRobots) {
+  // The robot's path is resolved once, against the suite's folder, not again against the
+  // scenario's.
+  const std::string rel =
+      fs::relative(kSource + "/scenarios/suites/robots.yaml", fs::current_path()).string();
+  ASSERT_FALSE(fs::path(rel).is_absolute());
+  Suite s;
+  std::string error;
+  ASSERT_TRUE(LoadSuiteFile(rel, &s, &error)) << error;
+  ASSERT_EQ(s.robots.size(), 3u);
+  EXPECT_TRUE(fs::path(s.robots[1].file).is_absolute()) << s.robots[1].file;
+  SuiteInstance inst;
+  ASSERT_TRUE(BuildInstance(s, 0, 0, &inst, &error, 1)) << error;
+  EXPECT_DOUBLE_EQ(inst.scenario.robot.geometry.width, 0.43);  // jackal
 }
 
 TEST(SuiteRobots, TheFingerprintNamesEachRobot) {
