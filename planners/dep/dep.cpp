@@ -8,6 +8,7 @@
 
 #include "planners/dep/dep_steps.h"
 #include "planners/error.h"
+#include "planners/footprint.h"
 
 namespace depbench::planners {
 namespace {
@@ -17,7 +18,7 @@ constexpr double kPi = std::numbers::pi;
 
 // Ranges: what is physically meaningful for an indoor robot with a 12 m LiDAR, wide enough
 // for every ablation in docs/results.md.
-const std::array<Field<DepConfig>, 21> kDepFields = {{
+const std::array<Field<DepConfig>, 26> kDepFields = {{
     DoubleField<DepConfig, &DepConfig::d_max>("d_max", "m", 0.1, 12.0, F::kPaper,
         "detection radius d_max of Eq. (14), from the LiDAR"),
     DoubleField<DepConfig, &DepConfig::eps>("eps", "m", 0.0, 2.0, F::kPaper,
@@ -60,6 +61,16 @@ const std::array<Field<DepConfig>, 21> kDepFields = {{
         "with no candidate, keep the last target while the way to it is free"),
     BoolField<DepConfig, &DepConfig::fallback_turn>("fallback_turn", F::kOurs,
         "with no candidate, turn toward the widest opening (false: stop and report no admissible motion)"),
+    DoubleField<DepConfig, &DepConfig::dead_end_weight>("dead_end_weight", "", 0.0, 100.0,
+        F::kOurs, "cost added to evasion points inside a dead end (where a turn was blocked both ways; 0: off)"),
+    DoubleField<DepConfig, &DepConfig::dead_end_radius>("dead_end_radius", "m", 0.01, 10.0,
+        F::kOurs, "radius of a dead end's disc, round the middle of the body's front edge"),
+    DoubleField<DepConfig, &DepConfig::backout_distance>("backout_distance", "m", 0.0, 5.0,
+        F::kOurs, "blocked both ways, reverse straight back this far while the swept area is free (0: stop)"),
+    DoubleField<DepConfig, &DepConfig::backout_speed>("backout_speed", "m/s", 0.01, 1.0,
+        F::kOurs, "reversing speed of backing out"),
+    DoubleField<DepConfig, &DepConfig::progress_slack>("progress_slack", "m", -1.0, 100.0,
+        F::kOurs, "evasion points this much farther from the goal than the axle has ever been count as visited (negative: off)"),
 }};
 
 }  // namespace
@@ -129,11 +140,17 @@ class DepPlanner final : public Planner {
     trail_.clear();
     trail_next_ = 0;
     path_length_ = 0.0;
+    dead_ends_.clear();
+    best_goal_distance_ = std::numeric_limits<double>::infinity();
+    backing_ = false;
+    blocked_ = false;
     diagnostics_.Clear();
     Reserve();
   }
 
   PlannerOutput Plan(const PlannerInput& in) override;
+  // The six steps and our additions, one cycle (Plan adds dead ends and backing out).
+  PlannerOutput PlanCycle(const PlannerInput& in);
   // Steps 3-4 (Eqs. (16)-(23)) with the given C_min and d_IntPoint: segments_, the evasion
   // layers and the evasion candidates (appended to candidates_).
   void CollectEvasionCandidates(const PlannerInput& in, const Pose2& lidar,
@@ -166,7 +183,29 @@ class DepPlanner final : public Planner {
     diagnostics_.points[2].values.reserve(129 * 5);
     trail_.reserve(kTrailCapacity);
     near_trail_.reserve(kTrailCapacity);
+    dead_ends_.reserve(kDeadEndCapacity);
+    body_points_.reserve(1080);
   }
+
+  // Ours (docs/dep.md, "Dead ends", "Backing out"): where turns were blocked both ways, in
+  // the odometry frame, and how often DEP was blocked there. A ring of kDeadEndCapacity.
+  struct DeadEnd {
+    Vec2 centre;
+    int hits;
+  };
+  static constexpr std::size_t kDeadEndCapacity = 64;
+  // J_dead of `point`: 1 inside a dead end's disc, else 0.
+  double DeadEndCost(const Vec2& point) const {
+    const double r2 = config_.dead_end_radius * config_.dead_end_radius;
+    for (const DeadEnd& d : dead_ends_) {
+      if ((point - d.centre).squaredNorm() < r2) return 1.0;
+    }
+    return 0.0;
+  }
+  // Marks (or counts again) the dead end ahead of the body; returns its hit count.
+  int MarkDeadEnd(const Pose2& pose, const RobotGeometry& robot);
+  // One cycle of backing out; false when it is over (far enough, or the rear is not free).
+  bool BackOut(const PlannerInput& in, PlannerOutput* out);
 
   // Ours (docs/dep.md, "Trail memory"): where the axle has been, in the odometry frame, with
   // the path length at which each point was recorded. A ring: past kTrailCapacity points
@@ -183,7 +222,15 @@ class DepPlanner final : public Planner {
   Candidate WithVisit(Candidate c) const {
     if (config_.visit_weight > 0.0 && !c.is_goal) {
       c.j_visit = VisitCost(c.point);
+      if (config_.progress_slack >= 0.0 &&
+          (goal_ - c.point).norm() > best_goal_distance_ + config_.progress_slack) {
+        c.j_visit = 1.0;  // behind the best progress: no new ground (docs/dep.md, "Progress")
+      }
       c.cost += config_.visit_weight * c.j_visit;
+    }
+    if (config_.dead_end_weight > 0.0 && !c.is_goal && !dead_ends_.empty()) {
+      c.j_dead = DeadEndCost(c.point);
+      c.cost += config_.dead_end_weight * c.j_dead;
     }
     return c;
   }
@@ -233,6 +280,7 @@ class DepPlanner final : public Planner {
     out.no_admissible_motion = true;
     rotating_ = false;
     turn_way_ = 0;
+    blocked_ = true;
     diagnostics_.mode = "blocked-turn";
     return out;
   }
@@ -272,6 +320,14 @@ class DepPlanner final : public Planner {
   double path_length_ = 0.0;    // travelled by the axle since Reset, metres
   Vec2 last_position_ = Vec2::Zero();  // at the last cycle (valid once trail_ is not empty)
   std::vector<Candidate> candidates_;
+  Vec2 goal_ = Vec2::Zero();        // this cycle's goal
+  double best_goal_distance_ = std::numeric_limits<double>::infinity();  // axle to goal, since Reset
+  std::vector<DeadEnd> dead_ends_;
+  std::size_t dead_end_next_ = 0;  // ring position once dead_ends_ is full
+  bool blocked_ = false;           // this cycle ended in blocked-turn
+  bool backing_ = false;           // backing out of a dead end
+  Vec2 backout_start_ = Vec2::Zero();  // the axle where the turn was blocked
+  std::vector<Vec2> body_points_;  // this cycle's returns in the robot frame, for backing out
   bool goal_visible_ = false;  // this cycle's Sec. 3.5 verdict, for the diagnostics
   Diagnostics diagnostics_;
 };
@@ -366,7 +422,88 @@ void DepPlanner::CollectEvasionCandidates(const PlannerInput& in, const Pose2& l
   }
 }
 
+int DepPlanner::MarkDeadEnd(const Pose2& pose, const RobotGeometry& robot) {
+  const Vec2 centre =
+      pose.position() + robot.front * Vec2(std::cos(pose.theta), std::sin(pose.theta));
+  // One mark per place: a block within half a radius of a mark counts there again.
+  const double r = 0.5 * config_.dead_end_radius;
+  for (DeadEnd& d : dead_ends_) {
+    if ((centre - d.centre).squaredNorm() < r * r) return ++d.hits;
+  }
+  const DeadEnd mark{centre, 1};
+  if (dead_ends_.size() < kDeadEndCapacity) {
+    dead_ends_.push_back(mark);
+  } else {
+    dead_ends_[dead_end_next_] = mark;
+    dead_end_next_ = (dead_end_next_ + 1) % kDeadEndCapacity;
+  }
+  return 1;
+}
+
+bool DepPlanner::BackOut(const PlannerInput& in, PlannerOutput* out) {
+  // Reverse only as far as the exact straight sweep behind the body allows (0.05 m margin,
+  // 0.25 s ahead: more than one scan period), as the recovery layer does.
+  constexpr double kMargin = 0.05;
+  constexpr double kLookAhead = 0.25;
+  if ((in.pose.position() - backout_start_).norm() >= config_.backout_distance) return false;
+  const Scan& scan = in.scan;
+  const int n = static_cast<int>(scan.size());
+  table_.Build(n);
+  body_points_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (!dep::IsCollisionBeam(scan, i, std::numeric_limits<double>::infinity())) continue;
+    const double d = scan.ranges[static_cast<std::size_t>(i)];
+    const std::size_t k = static_cast<std::size_t>(i);
+    body_points_.push_back(ToParent(in.robot.lidar_mount, Vec2(d * table_.cos[k], d * table_.sin[k])));
+  }
+  const double step = config_.backout_speed * kLookAhead;
+  if (StraightClearance(body_points_, in.robot, kMargin, -1, 2.0 * step) <= step) return false;
+  diagnostics_.Clear();
+  diagnostics_.mode = "back-out";
+  out->target = backout_start_;
+  // Still turning or rolling forward from the blocked cycle: stop first. Reversing at once
+  // let the last of a turn on the spot carry the front corner into the obstacle.
+  constexpr double kStillOmega = 0.05;  // rad/s
+  constexpr double kStillV = 0.02;      // m/s
+  if (std::abs(in.velocity.omega) > kStillOmega || in.velocity.v > kStillV) {
+    out->motion = Motion::kStop;
+    return true;
+  }
+  out->motion = Motion::kVelocity;
+  out->v_mps = -config_.backout_speed;
+  out->omega_radps = 0.0;
+  return true;
+}
+
 PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
+  if (backing_) {
+    Scan full_circle;
+    const PlannerInput in = FullCircleInput(given, &full_circle);
+    PlannerOutput out;
+    if (IsFinite(in.pose) && BackOut(in, &out)) return out;
+    backing_ = false;
+  }
+  blocked_ = false;
+  PlannerOutput out = PlanCycle(given);
+  if (!blocked_ || (config_.dead_end_weight <= 0.0 && config_.backout_distance <= 0.0)) {
+    return out;
+  }
+  // Ours (docs/dep.md, "Dead ends", "Backing out"): blocked both ways. Mark the place, and
+  // back out of it unless it has been tried kMaxBackouts times.
+  const int hits = MarkDeadEnd(given.pose, given.robot);
+  if (config_.backout_distance <= 0.0 || hits > kMaxBackouts) return out;
+  Scan full_circle;
+  const PlannerInput in = FullCircleInput(given, &full_circle);
+  backout_start_ = in.pose.position();
+  PlannerOutput back;
+  if (!BackOut(in, &back)) return out;  // the rear is not free either: stop, as before
+  backing_ = true;
+  has_last_target_ = false;  // neither keep-last nor commitment leads back in
+  rotating_ = false;
+  return back;
+}
+
+PlannerOutput DepPlanner::PlanCycle(const PlannerInput& given) {
   Scan full_circle;  // filled only for a scan that does not close the circle
   const PlannerInput in = FullCircleInput(given, &full_circle);
   diagnostics_.Clear();
@@ -387,6 +524,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
   }
   const double rotate = config_.rotate_in_place_angle;
   if (config_.visit_weight > 0.0) RecordTrail(in.pose.position());
+  goal_ = goal;
+  best_goal_distance_ = std::min(best_goal_distance_, (goal - in.pose.position()).norm());
 
   // The goal when reached: keep it so the controller can turn to the goal heading.
   if ((goal - in.pose.position()).norm() <= config_.goal_reached_radius) {
@@ -474,7 +613,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
     if (first_found < 0 && candidates_.size() > base) first_found = level;
     fresh = goal_visible_;
     for (std::size_t k = base; k < candidates_.size(); ++k) {
-      fresh = fresh || candidates_[k].j_visit == 0.0;
+      fresh = fresh || (candidates_[k].j_visit == 0.0 && candidates_[k].j_dead == 0.0);
     }
   }
   if (!fresh && first_found >= 0 && first_found + 1 < level_count) collect(levels[first_found]);

@@ -116,6 +116,28 @@ struct DepConfig {
   /// opening (or the longest return). false: stop where it is and report no admissible
   /// motion, the least a robot can do where the paper gives no rule.
   bool fallback_turn = true;
+  /// Ours (docs/dep.md, "Dead ends"): where a turn on the spot is blocked both ways (mode
+  /// blocked-turn), DEP marks a dead end, a disc of dead_end_radius round the middle of the
+  /// body's front edge, and every evasion point inside a mark pays dead_end_weight on top of
+  /// Eq. (25) (1 = 4 m of route, as J_visit); the goal never pays. Once backed out (below),
+  /// the points of the pocket it drove into cost more than the way round. 0: off.
+  double dead_end_weight = 0.0;
+  /// Metres. 1.0: the robot's length plus a quarter; a pocket it cannot turn in is about
+  /// the swing radius (0.76 m) deep beyond the front edge.
+  double dead_end_radius = 1.0;
+  /// Ours (docs/dep.md, "Backing out"): with a turn blocked both ways, DEP reverses straight
+  /// back at backout_speed until the axle is this far (metres) from where it was blocked, or
+  /// the exact swept area behind the body (StraightClearance, 0.05 m margin, 0.25 s ahead)
+  /// is no longer free, then plans again. At most kMaxBackouts times per dead end, then it
+  /// stops as without it. 0: off (blocked means stop and no admissible motion).
+  double backout_distance = 0.0;
+  /// Reversing speed, m/s. 0.1: under half the PD's 0.225 m/s cruise, as the recovery layer's.
+  double backout_speed = 0.1;
+  /// Ours (docs/dep.md, "Progress"): with the trail memory on, an evasion point farther from
+  /// the goal than the axle has ever been plus this slack, metres, counts as visited ground
+  /// (J_visit = 1) even where the axle never was, so the empty ground behind the start is
+  /// not new ground to explore. Negative: off (every unvisited point is new ground).
+  double progress_slack = -1.0;
 
   /// Every field in its range (DepFields()), align_angle <= rotate_in_place_angle and not both
   /// weights 0. False with "name: what is wrong".
@@ -136,6 +158,9 @@ double DepLateralOffset(const DepConfig& config, const RobotGeometry& robot);
 /// (only eps when eps_floor >= eps). At most kMaxEpsLevels.
 inline constexpr int kMaxEpsLevels = 48;
 int DepEpsLevels(const DepConfig& config, double* levels);
+/// Back-outs per dead end (DepConfig::backout_distance): three, as the recovery layer's
+/// max_attempts; a place that needs more is not one backing out can leave.
+inline constexpr int kMaxBackouts = 3;
 
 /// A DEP planner with `config`, which must pass Validate().
 std::unique_ptr<Planner> MakeDepPlanner(const DepConfig& config = {});

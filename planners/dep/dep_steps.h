@@ -219,9 +219,10 @@ struct Candidate {
   Vec2 point = Vec2::Zero();  // odometry frame, metres
   double j_dist = 0.0;        // Eq. (26), dimensionless
   double j_angle = 0.0;       // Eq. (27), dimensionless, in [0, 1]
-  double cost = 0.0;          // Eq. (25), plus visit_weight * j_visit
+  double cost = 0.0;          // Eq. (25), plus visit_weight * j_visit + dead_end_weight * j_dead
   bool is_goal = false;
   double j_visit = 0.0;       // the trail term (ours, docs/dep.md), in [0, 1]
+  double j_dead = 0.0;        // 1 inside a dead end's disc (ours, docs/dep.md), else 0
 };
 
 /// Eqs. (25)-(27) for one candidate. P_c is the axle centre (x_c, y_c, theta_c of Eq. (21)),

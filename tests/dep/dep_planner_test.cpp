@@ -599,6 +599,114 @@ TEST(DepCommit, TheLastTargetStaysACandidateAtADiscount) {
   }
 }
 
+// ---- Dead ends and backing out ----
+
+// The ring at 1 m with a 20 deg hole behind (NoCandidateTurnsTowardTheWidestOpening): the
+// turn toward the hole is blocked both ways, mode blocked-turn. With dead_end_weight > 0 the
+// place is marked: the middle of the front edge, axle + front (cos theta, sin theta) =
+// (0.65, 0) at the origin facing +x.
+void HoleBehind(Rig* rig) {
+  rig->scan = EmptyScan(360);
+  SetArc(&rig->scan, -169, 169, 1.0);
+}
+
+// Second cycle, same pose: the wall ahead (goal (5, 0.5)). Every evasion point within
+// dead_end_radius = 2 m of (0.65, 0) pays dead_end_weight = 2 more than with the marks off;
+// the others pay nothing, and P_L itself, (0.819670, 1.530330), is 1.539 m from the mark.
+TEST(DepDeadEnd, EvasionPointsInsideAMarkPayTheWeight) {
+  const auto run = [](double weight) {
+    Rig rig;
+    EXPECT_TRUE(rig.Configure({{"dead_end_weight", weight}, {"dead_end_radius", 2.0}}, nullptr));
+    rig.goal = Pose2{5.0, 0.5, 0.0};
+    HoleBehind(&rig);
+    const PlannerOutput blocked = rig.Plan();
+    EXPECT_EQ(rig.mode(), "blocked-turn");
+    EXPECT_EQ(blocked.motion, Motion::kStop);  // backout_distance 0: marking only
+    EXPECT_TRUE(blocked.no_admissible_motion);
+    rig.scan = EmptyScan(360);
+    WallAhead(&rig);
+    rig.Plan();
+    return rig.diag().candidates;
+  };
+  const std::vector<Candidate> on = run(2.0);
+  const std::vector<Candidate> off = run(0.0);
+  ASSERT_EQ(on.size(), off.size());
+  int paying = 0;
+  bool saw_p_left = false;
+  for (std::size_t k = 0; k < on.size(); ++k) {
+    ASSERT_EQ(on[k].point, off[k].point);
+    const bool inside = (on[k].point - Vec2(0.65, 0.0)).norm() < 2.0 && !on[k].is_goal;
+    EXPECT_NEAR(on[k].cost - off[k].cost, inside ? 2.0 : 0.0, 1e-12) << k;
+    paying += inside ? 1 : 0;
+    saw_p_left = saw_p_left || (on[k].point - Vec2(0.8196699141100894, 1.5303300858899107)).norm() < 1e-9;
+  }
+  EXPECT_GE(paying, 1);
+  EXPECT_TRUE(saw_p_left);
+}
+
+// Blocked both ways with backout_distance 0.6: DEP reverses straight back at 0.1 m/s. The
+// rear is free: beams 170..190 see nothing, and the nearest ring points in the band of
+// half-width 0.4 + 0.05 behind the body are beams 154 and 206 (sin 26 deg = 0.438 < 0.45):
+// robot frame x = 0.35 + cos 154 deg = -0.5488, 0.3488 m behind the inflated rear edge
+// (-0.2), more than the 0.025 m of a 0.25 s look-ahead. At 0.3 m back it goes on; then
+// with the hole closed at 0.5 m (robot x = -0.15, the rear edge itself) the rear is not free:
+// it plans again, is blocked again (enclosed, every turn sweeps the ring) 0.3 m from the
+// first mark (< half of dead_end_radius: the same dead end, hit twice) and, unable to back
+// further, stops as without the parameter.
+TEST(DepBackout, BlockedBothWaysItReversesWhileTheRearIsFree) {
+  Rig rig;
+  ASSERT_TRUE(rig.Configure({{"backout_distance", 0.6}, {"dead_end_weight", 1.0}}, nullptr));
+  HoleBehind(&rig);
+  PlannerOutput out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "back-out");
+  EXPECT_EQ(out.motion, Motion::kVelocity);
+  EXPECT_EQ(out.v_mps, -0.1);
+  EXPECT_EQ(out.omega_radps, 0.0);
+  EXPECT_FALSE(out.no_admissible_motion);
+  rig.pose = Pose2{-0.3, 0.0, 0.0};
+  out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "back-out");
+  EXPECT_EQ(out.motion, Motion::kVelocity);
+  SetArc(&rig.scan, 170, 190, 0.5);
+  out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "blocked-turn");
+  EXPECT_EQ(out.motion, Motion::kStop);
+  EXPECT_TRUE(out.no_admissible_motion);
+}
+
+// Backing out ends 0.6 m from where the turn was blocked; the next cycle plans again.
+TEST(DepBackout, BackingOutEndsAtTheDistance) {
+  Rig rig;
+  ASSERT_TRUE(rig.Configure({{"backout_distance", 0.6}}, nullptr));
+  HoleBehind(&rig);
+  rig.Plan();
+  ASSERT_EQ(rig.mode(), "back-out");
+  rig.pose = Pose2{-0.59, 0.0, 0.0};
+  rig.Plan();
+  EXPECT_EQ(rig.mode(), "back-out");
+  rig.pose = Pose2{-0.6, 0.0, 0.0};
+  rig.scan = EmptyScan(360);  // nothing in view: straight to the goal
+  const PlannerOutput out = rig.Plan();
+  EXPECT_EQ(rig.mode(), "goal");
+  EXPECT_EQ(out.motion, Motion::kTrack);
+}
+
+// A dead end hit more than kMaxBackouts = 3 times is not backed out of again: a stop.
+TEST(DepBackout, AtMostThreeBackoutsPerDeadEnd) {
+  Rig rig;
+  ASSERT_TRUE(rig.Configure({{"backout_distance", 0.6}}, nullptr));
+  for (int attempt = 1; attempt <= 4; ++attempt) {
+    rig.pose = Pose2{};
+    HoleBehind(&rig);
+    rig.Plan();
+    EXPECT_EQ(rig.mode(), attempt <= 3 ? "back-out" : "blocked-turn") << attempt;
+    rig.pose = Pose2{-0.6, 0.0, 0.0};  // backed out: the next cycle plans again
+    rig.scan = EmptyScan(360);
+    rig.Plan();
+    EXPECT_EQ(rig.mode(), "goal") << attempt;
+  }
+}
+
 // ---- Parameters ----
 
 double D(const ParamMap& p, const char* name) { return std::get<double>(p.at(name)); }
@@ -606,8 +714,12 @@ double D(const ParamMap& p, const char* name) { return std::get<double>(p.at(nam
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   Rig rig;
   const ParamMap p = rig.Parameters();
-  EXPECT_EQ(p.size(), 21u);
+  EXPECT_EQ(p.size(), 25u);
   EXPECT_EQ(D(p, "eps_floor"), 0.1);
+  EXPECT_EQ(D(p, "dead_end_weight"), 0.0);
+  EXPECT_EQ(D(p, "dead_end_radius"), 1.0);
+  EXPECT_EQ(D(p, "backout_distance"), 0.0);
+  EXPECT_EQ(D(p, "backout_speed"), 0.1);
   EXPECT_EQ(std::get<bool>(p.at("turn_free_way")), false);
   EXPECT_EQ(std::get<bool>(p.at("half_plane_gaps")), true);
   EXPECT_EQ(std::get<bool>(p.at("keep_last")), true);
