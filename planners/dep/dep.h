@@ -120,8 +120,9 @@ struct DepConfig {
   /// blocked-turn), DEP marks a dead end, a disc of dead_end_radius round the middle of the
   /// body's front edge, and every evasion point inside a mark pays dead_end_weight on top of
   /// Eq. (25) (1 = 4 m of route, as J_visit); the goal never pays. Once backed out (below),
-  /// the points of the pocket it drove into cost more than the way round. 0: off.
-  double dead_end_weight = 0.0;
+  /// the points of the pocket it drove into cost more than the way round. 0: off. 2: a
+  /// pocket point costs 8 m of route more, twice a revisit, so a visited way round still wins.
+  double dead_end_weight = 2.0;
   /// Metres. 1.0: the robot's length plus a quarter; a pocket it cannot turn in is about
   /// the swing radius (0.76 m) deep beyond the front edge.
   double dead_end_radius = 1.0;
@@ -129,15 +130,20 @@ struct DepConfig {
   /// back at backout_speed until the axle is this far (metres) from where it was blocked, or
   /// the exact swept area behind the body (StraightClearance, 0.05 m margin, 0.25 s ahead)
   /// is no longer free, then plans again. At most kMaxBackouts times per dead end, then it
-  /// stops as without it. 0: off (blocked means stop and no admissible motion).
-  double backout_distance = 0.0;
+  /// stops as without it. 0: off (blocked means stop and no admissible motion). 0.6: the
+  /// LiDAR (0.35 m ahead of the axle) then sees the pocket from outside it; 1.0 measured the
+  /// same on the reduced barn suite (docs/results.md, "Issue 18").
+  double backout_distance = 0.6;
   /// Reversing speed, m/s. 0.1: under half the PD's 0.225 m/s cruise, as the recovery layer's.
   double backout_speed = 0.1;
   /// Ours (docs/dep.md, "Progress"): with the trail memory on, an evasion point farther from
   /// the goal than the axle has ever been plus this slack, metres, counts as visited ground
   /// (J_visit = 1) even where the axle never was, so the empty ground behind the start is
-  /// not new ground to explore. Negative: off (every unvisited point is new ground).
-  double progress_slack = -1.0;
+  /// not new ground to explore. Negative: off (every unvisited point is new ground). 4.0: the
+  /// way out of u_shape's U leads up to 2.9 m farther from the goal than the robot got inside
+  /// it (round the mouth's corner), and the slack must not charge it; 3.0 measured 1 world in
+  /// 40 worse on the barn worlds.
+  double progress_slack = 4.0;
 
   /// Every field in its range (DepFields()), align_angle <= rotate_in_place_angle and not both
   /// weights 0. False with "name: what is wrong".

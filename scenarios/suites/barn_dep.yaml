@@ -57,6 +57,12 @@ planners:
   - {label: dep_recovery_turn, planner: dep, recovery: turn}
   - {label: dep_no_footprint, planner: dep, params: {eps_floor: 0.35}}
   - {label: dep_free_way, planner: dep, params: {turn_free_way: true}}
+  # Issue 18, second round (docs/dep.md, "Dead ends", "Backing out", "Progress"): each
+  # addition off alone, and all three off (dep as it was before them).
+  - {label: dep_no_backout, planner: dep, params: {backout_distance: 0}}
+  - {label: dep_no_dead_end, planner: dep, params: {dead_end_weight: 0}}
+  - {label: dep_no_progress, planner: dep, params: {progress_slack: -1}}
+  - {label: dep_round1, planner: dep, params: {backout_distance: 0, dead_end_weight: 0, progress_slack: -1}}
   - label: dep_paper
     planner: dep
     recovery: none

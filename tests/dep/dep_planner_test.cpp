@@ -349,6 +349,7 @@ TEST(DepPlanner, NoCandidateTurnsTowardTheWidestOpening) {
   // axle, sweeps out to 0.35 + 0.763 = 1.113 m from the LiDAR, past the 1 m ring. With the
   // reachability test on (default) the turn is blocked: a stop, same target.
   Rig rig;
+  ASSERT_TRUE(rig.Configure({{"backout_distance", 0.0}}, nullptr));  // else it backs out
   SetArc(&rig.scan, -169, 169, 1.0);
   const PlannerOutput blocked = rig.Plan();
   EXPECT_EQ(rig.mode(), "blocked-turn");
@@ -616,7 +617,8 @@ void HoleBehind(Rig* rig) {
 TEST(DepDeadEnd, EvasionPointsInsideAMarkPayTheWeight) {
   const auto run = [](double weight) {
     Rig rig;
-    EXPECT_TRUE(rig.Configure({{"dead_end_weight", weight}, {"dead_end_radius", 2.0}}, nullptr));
+    EXPECT_TRUE(rig.Configure(
+        {{"dead_end_weight", weight}, {"dead_end_radius", 2.0}, {"backout_distance", 0.0}}, nullptr));
     rig.goal = Pose2{5.0, 0.5, 0.0};
     HoleBehind(&rig);
     const PlannerOutput blocked = rig.Plan();
@@ -714,11 +716,12 @@ double D(const ParamMap& p, const char* name) { return std::get<double>(p.at(nam
 TEST(DepParams, DefaultsAreThePapersAndEveryNameIsExposed) {
   Rig rig;
   const ParamMap p = rig.Parameters();
-  EXPECT_EQ(p.size(), 25u);
+  EXPECT_EQ(p.size(), 26u);
   EXPECT_EQ(D(p, "eps_floor"), 0.1);
-  EXPECT_EQ(D(p, "dead_end_weight"), 0.0);
+  EXPECT_EQ(D(p, "dead_end_weight"), 2.0);
   EXPECT_EQ(D(p, "dead_end_radius"), 1.0);
-  EXPECT_EQ(D(p, "backout_distance"), 0.0);
+  EXPECT_EQ(D(p, "backout_distance"), 0.6);
+  EXPECT_EQ(D(p, "progress_slack"), 4.0);
   EXPECT_EQ(D(p, "backout_speed"), 0.1);
   EXPECT_EQ(std::get<bool>(p.at("turn_free_way")), false);
   EXPECT_EQ(std::get<bool>(p.at("half_plane_gaps")), true);
@@ -815,7 +818,7 @@ struct Trace {
 
 // Ring 1.95 (no candidate: its mode depends on what came before), wall (evasion), ring 1.95
 // again (keep-turn: the wall cycle's target needed a turn on the spot, and it stays
-// reachable inside the ring, so the turn is finished toward it), then a ring with a hole behind from another pose (its turn is blocked: blocked-turn).
+// reachable inside the ring, so the turn is finished toward it), then a ring with a hole behind from another pose (its turn is blocked both ways: it backs out).
 Trace RunSequence(Rig* rig) {
   Trace t;
   auto cycle = [&](const Pose2& pose) {
@@ -846,7 +849,7 @@ TEST(DepState, ResetGivesIdenticalReruns) {
   rig.goal = Pose2{5.0, 0.5, 0.0};
   const Trace first = RunSequence(&rig);
   EXPECT_EQ(first.modes,
-            (std::vector<std::string>{"enclosed", "evasion", "keep-turn", "blocked-turn"}));
+            (std::vector<std::string>{"enclosed", "evasion", "keep-turn", "back-out"}));
   rig.planner->Reset();
   const Trace second = RunSequence(&rig);
   ASSERT_EQ(first.numbers.size(), second.numbers.size());
