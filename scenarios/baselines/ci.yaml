@@ -14,9 +14,9 @@
 # Groups measured at 0 successes are kept with min_success_rate 0: they cannot regress, but a
 # group that disappears from the summary still fails the gate.
 groups:
-  # measured 12/15 = 0.800, median time 55.04 s (2026-12-18, issue 18: footprint passability);
-  # passes with >= 8/15
-  - {planner: dep, scenario: clutter, min_success_rate: 0.70, max_median_time_s: 69}
+  # measured 13/15 = 0.867, median time 56.70 s (2026-12-22, issue 18: dead ends, backing out,
+  # progress); passes with >= 8/15
+  - {planner: dep, scenario: clutter, min_success_rate: 0.75, max_median_time_s: 71}
   # measured 15/15 = 1.000, median time 32.42 s; passes with >= 12/15
   - {planner: dep, scenario: l_corridor, min_success_rate: 0.90, max_median_time_s: 41}
   # measured 15/15 = 1.000, median time 99.56 s; passes with >= 12/15

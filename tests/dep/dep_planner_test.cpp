@@ -857,12 +857,11 @@ TEST(DepState, ResetGivesIdenticalReruns) {
                         first.numbers.size() * sizeof(double)),
             0);
   EXPECT_EQ(first.modes, second.modes);
-  // Without Reset the first ring cycle still remembers the hole cycle's target, (-1.376,
-  // -0.388) (LiDAR (0.534, 0.203) + 2 (cos(pi + 0.3), sin(pi + 0.3))), and the ring cycle,
-  // which has no candidate of its own, offers it (or the part of the way to it where the body
-  // fits) as the kept target and takes it (commitment); after Reset it was "enclosed".
+  // Without Reset the planner is still backing out of the hole cycle's dead end: the axle at
+  // the origin is hypot(0.2, 0.1) = 0.224 m from where it was blocked, under backout_distance
+  // 0.6, and the 1.95 m ring leaves the rear free; after Reset it was "enclosed".
   const Trace third = RunSequence(&rig);
-  EXPECT_EQ(third.modes[0], "keep-target");
+  EXPECT_EQ(third.modes[0], "back-out");
 }
 
 TEST(DepState, DiagnosticsDoNotReallocateOnceWarm) {
