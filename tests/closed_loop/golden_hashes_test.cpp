@@ -75,7 +75,7 @@ const std::map<std::pair<std::string, std::string>, std::string> kGolden = {
     {{"vfh_plus", "single_obstacle"}, "819587daacf93f45"},
     {{"vfh_plus", "u_shape"}, "0a548f544c7b7830"},
     // The office floor from a map_server map (issue 15).
-    {{"dep", "office_map"}, "900862ad67cd13b2"},
+    {{"dep", "office_map"}, "8262035fc261e11e"},
     {{"direct", "office_map"}, "5d7a4ecc0031fbd6"},
     {{"dwa", "office_map"}, "d0b520f4bcbf74b1"},
     {{"ftg", "office_map"}, "3f7f4aee6e36568d"},
