@@ -1,5 +1,7 @@
-// Geometry pass of report/plot: triangles -> OSMesa (llvmpipe) -> box filter. OSMesa is
-// loaded at the first picture (internal/gl_api.h), so processes that draw nothing never map it.
+// Scene building of report/plot, and the OSMesa geometry pass: triangles -> OSMesa (llvmpipe)
+// -> box filter, used when PlotOptions::rasterizer asks for it (the built-in pass is
+// raster.cpp). OSMesa is loaded at its first picture (internal/gl_api.h), so processes that
+// draw with the built-in rasteriser never map it.
 #include "report/plot/internal/canvas.h"
 
 #include <algorithm>
@@ -199,11 +201,16 @@ void Scene::Arrow(const Vec2& tail, const Vec2& tip, double w, double head, Rgba
   Triangle(tip, base + Perp(u) * (0.45 * hl), base - Perp(u) * (0.45 * hl), color);
 }
 
-bool Scene::Render(int ss, Image* out, std::string* error) const {
-  return RenderGeometry(ss, out, error) && DrawTexts(texts_, out, error);
+bool Scene::Render(int ss, Rasterizer rasterizer, Image* out, std::string* error) const {
+  if (rasterizer == Rasterizer::kOsMesa) {
+    if (!RasterizeOsMesa(ss, out, error)) return false;
+  } else {
+    RasterizeBuiltIn(ss, out);
+  }
+  return DrawTexts(texts_, out, error);
 }
 
-bool Scene::RenderGeometry(int ss, Image* out, std::string* error) const {
+bool Scene::RasterizeOsMesa(int ss, Image* out, std::string* error) const {
   const int w = width_ * ss, h = height_ * ss;
   out->width = width_;
   out->height = height_;

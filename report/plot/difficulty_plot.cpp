@@ -175,7 +175,7 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
   scene.Text({heading, {0.5 * o.width_px, 44.0 * u}, plot_internal::kTitleSize * u,
               plot_colors::kText, HAlign::kCenter, VAlign::kBaseline, false});
 
-  return plot_internal::RenderPng(scene, o.supersample, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, o.rasterizer, png, error);
 }
 
 }  // namespace depbench::report

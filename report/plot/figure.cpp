@@ -234,10 +234,10 @@ void DrawYAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, 
               plot_colors::kText, HAlign::kCenter, VAlign::kBaseline, true});
 }
 
-bool RenderPng(const Scene& scene, int supersample, std::vector<unsigned char>* png,
-               std::string* error) {
+bool RenderPng(const Scene& scene, int supersample, Rasterizer rasterizer,
+               std::vector<unsigned char>* png, std::string* error) {
   Image image;
-  if (!scene.Render(supersample, &image, error)) return false;
+  if (!scene.Render(supersample, rasterizer, &image, error)) return false;
   return EncodePng(image, png, error);
 }
 

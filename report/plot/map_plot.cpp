@@ -462,7 +462,7 @@ bool Render(const sim::Scenario& scenario, const std::vector<const sim::RunRecor
       }
     }
   }
-  return plot_internal::RenderPng(scene, o.supersample, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, o.rasterizer, png, error);
 }
 
 }  // namespace

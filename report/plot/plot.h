@@ -1,7 +1,8 @@
 // Headless pictures of runs: trajectory maps (the paper's Figs. 6-7), side-by-side planner
-// comparisons (Figs. 8-9) and time series. Off-screen OpenGL (OSMesa) draws the geometry at a
-// multiple of the size, we box-filter it down, FreeType draws the text, libpng encodes.
-// No display is needed, and the same input gives the same PNG bytes.
+// comparisons (Figs. 8-9) and time series. Our own rasteriser draws the geometry (triangles)
+// at a multiple of the size and box-filters it down (or, on request, Mesa's off-screen
+// OpenGL, the reference), FreeType draws the text, libpng encodes. No display is needed, and
+// the same input gives the same PNG bytes.
 // docs/plots.md describes every picture and the colour key.
 #pragma once
 
@@ -17,6 +18,11 @@
 
 namespace depbench::report {
 
+/// What draws the geometry (docs/plots.md, "Rasteriser"). kBuiltIn: report/plot's own, the
+/// same bytes on every machine, no library to load; kOsMesa: Mesa's off-screen OpenGL
+/// (llvmpipe), loaded at its first use, kept as the reference the built-in one is tested against.
+enum class Rasterizer { kBuiltIn, kOsMesa };
+
 struct PlotOptions {
   /// Picture width in pixels. 1600: tick labels of 18 px stay readable when a page shrinks
   /// the picture to a column. Every size in the layout scales with width_px / 1600.
@@ -27,6 +33,7 @@ struct PlotOptions {
   /// Antialiasing: geometry is drawn at this many times the size per axis and box-filtered
   /// down. 3 (9 samples per pixel) makes 1-2 px lines smooth; 4 is barely better and 1.8x slower.
   int supersample = 3;
+  Rasterizer rasterizer = Rasterizer::kBuiltIn;
   /// Robot footprint (body polygon at the true pose) every this many simulated seconds,
   /// plus at the start and end; 0 = none. 5 s: about one body length apart at 0.2 m/s.
   double footprint_every_s = 5.0;

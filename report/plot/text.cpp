@@ -204,23 +204,38 @@ void Blend(Image* image, int x, int y, Rgb c, std::uint8_t a) {
   p[2] = static_cast<std::uint8_t>((c.b * a + p[2] * ia + 127u) / 255u);
 }
 
+// One font per thread, kept for the thread's life with its glyph cache: opening the face
+// and rendering every glyph again for each picture was a visible part of a picture's time.
+// FreeType objects must not be shared between threads, hence one per thread.
+Font* ThreadFont(std::string* error) {
+  thread_local std::unique_ptr<Font> font;
+  thread_local std::string open_error;
+  if (font == nullptr && open_error.empty()) {
+    auto f = std::make_unique<Font>();
+    if (f->Open(&open_error)) font = std::move(f);
+  }
+  if (font == nullptr) *error = open_error;
+  return font.get();
+}
+
 }  // namespace
 
 bool MeasureText(const std::string& utf8, double size_px, double* width_px, std::string* error) {
-  Font font;
-  if (!font.Open(error)) return false;
-  if (!font.SetSize(PixelSize(size_px))) {
+  Font* font = ThreadFont(error);
+  if (font == nullptr) return false;
+  if (!font->SetSize(PixelSize(size_px))) {
     *error = "plot: font size not available";
     return false;
   }
-  *width_px = font.Render(DecodeUtf8(utf8)).advance;
+  *width_px = font->Render(DecodeUtf8(utf8)).advance;
   return true;
 }
 
 bool DrawTexts(const std::vector<TextItem>& items, Image* image, std::string* error) {
   if (items.empty()) return true;
-  Font font;
-  if (!font.Open(error)) return false;
+  Font* font_ptr = ThreadFont(error);
+  if (font_ptr == nullptr) return false;
+  Font& font = *font_ptr;
   for (const TextItem& item : items) {
     if (item.utf8.empty()) continue;
     if (!font.SetSize(PixelSize(item.size_px))) {

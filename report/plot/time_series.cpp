@@ -215,7 +215,7 @@ bool RenderTimeSeriesPng(const sim::RunRecord& run, const PlotOptions& o,
               plot_internal::kTitleSize * u, plot_colors::kText, HAlign::kCenter,
               VAlign::kBaseline, false});
 
-  return plot_internal::RenderPng(scene, o.supersample, png, error);
+  return plot_internal::RenderPng(scene, o.supersample, o.rasterizer, png, error);
 }
 
 }  // namespace depbench::report

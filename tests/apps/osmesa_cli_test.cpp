@@ -1,6 +1,7 @@
-// The `depbench` binary loads libOSMesa (and libLLVM behind it) only when it draws a picture
-// (report/plot/internal/gl_api.h). Observed with glibc's loader log (LD_DEBUG=files), which
-// names every object the process maps: at start and at each dlopen.
+// The `depbench` binary never loads libOSMesa (or libLLVM behind it): its pictures use
+// report/plot's built-in rasteriser (docs/plots.md, "Rasteriser"). Observed with glibc's
+// loader log (LD_DEBUG=files), which names every object the process maps: at start and at
+// each dlopen.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -24,15 +25,6 @@ std::string Slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-// True when one line of `text` contains both `a` and `b`.
-bool HasLine(const std::string& text, const std::string& a, const std::string& b) {
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.find(a) != std::string::npos && line.find(b) != std::string::npos) return true;
-  }
-  return false;
 }
 
 struct Result {
@@ -84,27 +76,22 @@ TEST_F(OsMesaCli, NoPngRunNeverMapsOsMesa) {
   EXPECT_FALSE(fs::exists(dir_ / "run" / "trajectory.png"));
 }
 
-TEST_F(OsMesaCli, APictureLoadsOsMesaOnDemand) {
+// Pictures are drawn by report/plot's own rasteriser: libOSMesa (kept as the reference
+// renderer of the library, PlotOptions::rasterizer) is never loaded by the CLI.
+TEST_F(OsMesaCli, APictureNeverMapsOsMesa) {
   const Result r = Run("", RunArgs(""));
   ASSERT_EQ(r.code, 0) << r.err;
-  // dlopen, not DT_NEEDED: glibc logs "file=<name> [0];  dynamically loaded by <binary>".
-  EXPECT_TRUE(HasLine(r.loader, "file=libOSMesa", "dynamically loaded by")) << r.loader;
-  EXPECT_FALSE(HasLine(r.loader, "file=libOSMesa", "needed by")) << r.loader;
+  ASSERT_NE(r.loader.find("libpng"), std::string::npos) << r.loader;
+  EXPECT_EQ(r.loader.find("libOSMesa"), std::string::npos) << r.loader;
+  EXPECT_EQ(r.loader.find("libLLVM"), std::string::npos) << r.loader;
   EXPECT_TRUE(fs::exists(dir_ / "run" / "trajectory.png"));
   EXPECT_TRUE(fs::exists(dir_ / "run" / "timeseries.png"));
 }
 
-TEST_F(OsMesaCli, MissingOsMesaIsOneLineWhenAPictureIsAsked) {
+TEST_F(OsMesaCli, PicturesNeedNoOsMesa) {
   const Result r = Run("DEPBENCH_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8", RunArgs(""));
-  EXPECT_EQ(r.code, 3);  // the existing exit code for a failed output (cmd_run.cpp)
-  EXPECT_EQ(r.err.rfind("depbench: plot: cannot load /nonexistent/libOSMesa.so.8 (", 0), 0u)
-      << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "run" / "trajectory.png"));
-  // Without pictures the same environment is fine.
-  const Result ok = Run("DEPBENCH_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
-                        RunArgs("--no-png --force"));
-  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "run" / "trajectory.png"));
 }
 
 }  // namespace

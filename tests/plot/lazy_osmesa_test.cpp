@@ -1,5 +1,6 @@
-// OSMesa is dlopened at the first picture (report/plot/internal/gl_api.h): a process that draws
-// nothing must not map it, the first picture must, and a picture drawn right after the load in
+// OSMesa (PlotOptions::rasterizer = kOsMesa, the reference renderer) is dlopened at its first
+// picture (report/plot/internal/gl_api.h): a process that draws nothing, or draws only with the
+// built-in rasteriser, must not map it, the first OSMesa picture must, and a picture drawn right after the load in
 // a fresh process must have the bytes of one drawn in a warm process. Each check needs a
 // process that has drawn nothing yet, so the parent test re-runs this binary with a filter for
 // one "child" test; the child tests skip themselves unless DEPBENCH_LAZY_OSMESA_CHILD is set.
@@ -56,6 +57,7 @@ PlotOptions SmallPicture() {
   PlotOptions o;
   o.width_px = 800;  // the smallest allowed: the check is about loading, not the picture
   o.supersample = 2;
+  o.rasterizer = Rasterizer::kOsMesa;
   return o;
 }
 
@@ -93,6 +95,10 @@ TEST(LazyOsMesaChild, MappedOnlyFromTheFirstPicture) {
                                << ReadText("/proc/self/maps");
   std::vector<unsigned char> png;
   std::string error;
+  PlotOptions built_in = SmallPicture();
+  built_in.rasterizer = Rasterizer::kBuiltIn;
+  ASSERT_TRUE(RenderTrajectoryPng(Room(), RoomRun(), built_in, &png, &error)) << error;
+  EXPECT_FALSE(OsMesaMapped()) << "the built-in rasteriser mapped libOSMesa";
   ASSERT_TRUE(RenderTrajectoryPng(Room(), RoomRun(), SmallPicture(), &png, &error)) << error;
   EXPECT_TRUE(OsMesaMapped()) << "a picture was drawn without mapping libOSMesa?";
   const char* out = std::getenv("DEPBENCH_LAZY_OSMESA_PNG");

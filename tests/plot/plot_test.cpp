@@ -1,6 +1,7 @@
 // Pictures: decoded with libpng and checked pixel by pixel against the layout's mapping.
 #include <png.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -415,6 +416,54 @@ TEST(TrajectoryPng, SameInputSameBytesAlsoFromThreads) {
   const WorldToPixel& m = l.panels[0].mapping;
   // Collision marker: yellow disc with a black cross; 7 px right of its centre is yellow.
   EXPECT_EQ(d.At(m.ToPixel(r.contacts.first_point) + Vec2(0.0, 7.0)), plot_colors::kCollision);
+}
+
+// Differences between two pictures of one size: pixels whose largest channel difference
+// exceeds `tolerance`, and the mean absolute difference over all channels.
+struct Difference {
+  double share_over = 0.0;
+  double mean_abs = 0.0;
+};
+
+Difference Compare(const Decoded& a, const Decoded& b, int tolerance) {
+  Difference d;
+  if (a.width != b.width || a.height != b.height) return {1.0, 255.0};
+  std::size_t over = 0, sum = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int diff = std::abs(int{a.rgb[i + c]} - int{b.rgb[i + c]});
+      worst = std::max(worst, diff);
+      sum += static_cast<std::size_t>(diff);
+    }
+    over += worst > tolerance ? 1 : 0;
+  }
+  d.share_over = static_cast<double>(over) / static_cast<double>(a.rgb.size() / 3);
+  d.mean_abs = static_cast<double>(sum) / static_cast<double>(a.rgb.size());
+  return d;
+}
+
+// The built-in rasteriser draws what Mesa's OpenGL drew: same sample positions, fill rule,
+// scissor and blend. They differ only where an edge passes within llvmpipe's vertex snapping
+// (1/256 sample) of a sample centre and by rounding in translucent blends.
+TEST(Rasteriser, BuiltInAgreesWithOsMesaOnWholePictures) {
+  const sim::Scenario s = ClutterScenario();
+  const sim::RunRecord r = ClutterRun();
+  PlotOptions built_in, mesa;
+  mesa.rasterizer = Rasterizer::kOsMesa;
+  std::string error;
+  std::vector<unsigned char> a, b;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, built_in, &a, &error)) << error;
+  ASSERT_TRUE(RenderTrajectoryPng(s, r, mesa, &b, &error)) << error;
+  MaybeSave("clutter_osmesa", b);
+  const Difference map = Compare(Decode(a), Decode(b), 8);
+  EXPECT_LT(map.share_over, 0.002) << map.mean_abs;
+  EXPECT_LT(map.mean_abs, 0.1) << map.share_over;
+  ASSERT_TRUE(RenderTimeSeriesPng(r, built_in, &a, &error)) << error;
+  ASSERT_TRUE(RenderTimeSeriesPng(r, mesa, &b, &error)) << error;
+  const Difference series = Compare(Decode(a), Decode(b), 8);
+  EXPECT_LT(series.share_over, 0.002) << series.mean_abs;
+  EXPECT_LT(series.mean_abs, 0.1) << series.share_over;
 }
 
 TEST(TrajectoryPng, AskedHeightIsKept) {

@@ -1,6 +1,7 @@
 // Internal drawing layer of report/plot: a Scene collects triangles (in final-picture pixel
-// coordinates, y down) and text items; Render() rasterizes the triangles with OSMesa at
-// `supersample` times the size, box-filters them down and then draws the text with FreeType.
+// coordinates, y down) and text items; Render() rasterizes the triangles (raster.cpp, or
+// OSMesa in canvas.cpp) at `supersample` times the size, box-filters them down and then draws
+// the text with FreeType.
 #pragma once
 
 #include <cstdint>
@@ -84,7 +85,7 @@ class Scene {
   void Text(TextItem item) { texts_.push_back(std::move(item)); }
 
   /// Rasterizes at `supersample` x the size, downsamples, draws the text.
-  bool Render(int supersample, Image* out, std::string* error) const;
+  bool Render(int supersample, Rasterizer rasterizer, Image* out, std::string* error) const;
 
  private:
   struct Batch {
@@ -93,8 +94,10 @@ class Scene {
     bool clipped = false;
     PixelRect clip;
   };
-  // The locked GL section and the box filter; Render() adds the text after it.
-  bool RenderGeometry(int supersample, Image* out, std::string* error) const;
+  // The geometry and the box filter; Render() adds the text after it. OSMesa: a locked GL
+  // section (canvas.cpp); built-in: raster.cpp, no lock.
+  bool RasterizeOsMesa(int supersample, Image* out, std::string* error) const;
+  void RasterizeBuiltIn(int supersample, Image* out) const;
   void Vertex(const Vec2& p, Rgba c);
   Batch& Current();
 

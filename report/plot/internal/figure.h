@@ -66,9 +66,9 @@ void DrawYGridTick(Scene& scene, const PixelRect& f, double y, const std::string
 void DrawXAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit);
 void DrawYAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, double unit);
 
-/// Renders `scene` at `supersample` x and encodes it as PNG.
-bool RenderPng(const Scene& scene, int supersample, std::vector<unsigned char>* png,
-               std::string* error);
+/// Renders `scene` at `supersample` x with `rasterizer` and encodes it as PNG.
+bool RenderPng(const Scene& scene, int supersample, Rasterizer rasterizer,
+               std::vector<unsigned char>* png, std::string* error);
 
 /// The collision marker: yellow disc, black ring and cross.
 void DrawCollisionMarker(Scene& scene, const Vec2& center, double unit);
