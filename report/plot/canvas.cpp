@@ -43,11 +43,58 @@ int CircleSegments(double radius) {
 
 Vec2 Perp(const Vec2& d) { return Vec2(-d.y(), d.x()); }
 
+// Vertices a stroke can drop: those within 0.05 px of the segment that replaces them (a fifth
+// of a sample at supersample 4, so coverage barely changes), checked against every dropped
+// vertex, at most 32 in a row. Paths come in at about 1 px spacing, each vertex a round join
+// of 16+ triangles: straight and gently curved stretches were most of a picture's triangles.
+std::vector<Vec2> Simplified(const std::vector<Vec2>& p) {
+  constexpr double kTolerance = 0.05;
+  constexpr std::size_t kMaxDropped = 32;
+  if (p.size() <= 2) return p;
+  std::vector<Vec2> out{p[0]};
+  std::size_t anchor = 0;
+  for (std::size_t j = 2; j < p.size(); ++j) {
+    const Vec2 a = p[anchor], d = p[j] - a;
+    const double len2 = d.squaredNorm();
+    bool ok = j - anchor - 1 <= kMaxDropped && len2 > 1e-18 && std::isfinite(len2);
+    for (std::size_t k = anchor + 1; ok && k < j; ++k) {
+      const Vec2 e = p[k] - a;
+      const double along = e.dot(d);
+      const double across = d.x() * e.y() - d.y() * e.x();
+      ok = along >= 0.0 && along <= len2 && across * across <= kTolerance * kTolerance * len2;
+    }
+    if (!ok) {
+      out.push_back(p[j - 1]);
+      anchor = j - 1;
+    }
+  }
+  out.push_back(p.back());
+  return out;
+}
+
+}  // namespace
+
+// The vertex buffers of the last Scene of this thread, reused with their capacity: growing
+// fresh ones for every picture (copies and page faults) was a tenth of a picture's time.
+namespace {
+struct VertexPool {
+  std::vector<double> xy;
+  std::vector<std::uint8_t> rgba;
+};
+thread_local VertexPool vertex_pool;
 }  // namespace
 
 Scene::Scene(int width_px, int height_px, Rgb background)
-    : width_(width_px), height_(height_px), background_(background) {
+    : width_(width_px), height_(height_px), background_(background),
+      xy_(std::move(vertex_pool.xy)), rgba_(std::move(vertex_pool.rgba)) {
+  xy_.clear();
+  rgba_.clear();
   batches_.push_back(Batch{});
+}
+
+Scene::~Scene() {
+  if (xy_.capacity() > vertex_pool.xy.capacity()) vertex_pool.xy = std::move(xy_);
+  if (rgba_.capacity() > vertex_pool.rgba.capacity()) vertex_pool.rgba = std::move(rgba_);
 }
 
 Scene::Batch& Scene::Current() { return batches_.back(); }
@@ -69,7 +116,10 @@ void Scene::ClearClip() {
 void Scene::Vertex(const Vec2& p, Rgba c) {
   xy_.push_back(p.x());
   xy_.push_back(p.y());
-  rgba_.insert(rgba_.end(), {c.r, c.g, c.b, c.a});
+  rgba_.push_back(c.r);
+  rgba_.push_back(c.g);
+  rgba_.push_back(c.b);
+  rgba_.push_back(c.a);
   ++Current().count;
 }
 
@@ -130,7 +180,8 @@ void Scene::Segment(const Vec2& a, const Vec2& b, double w, Rgba color) {
   Triangle(a + n, b - n, a - n, color);
 }
 
-void Scene::Polyline(const std::vector<Vec2>& points, double w, Rgba color, bool closed) {
+void Scene::Polyline(const std::vector<Vec2>& input, double w, Rgba color, bool closed) {
+  const std::vector<Vec2> points = closed ? input : Simplified(input);
   const std::size_t n = points.size();
   if (n < 2) return;
   for (std::size_t i = 0; i + 1 < n; ++i) Segment(points[i], points[i + 1], w, color);
@@ -158,8 +209,9 @@ void Scene::ThinPolyline(const std::vector<Vec2>& points, double w, Rgba color, 
                                            points[i].x() + h, points[i].y() + h, color);
 }
 
-void Scene::DashedPolyline(const std::vector<Vec2>& points, double w, double on, double off,
+void Scene::DashedPolyline(const std::vector<Vec2>& input, double w, double on, double off,
                            Rgba color) {
+  const std::vector<Vec2> points = Simplified(input);
   const double period = on + off;
   double phase = 0.0;  // distance into the current period, [0, period)
   std::vector<Vec2> dash;

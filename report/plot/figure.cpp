@@ -236,7 +236,7 @@ void DrawYAxisTitle(Scene& scene, const PixelRect& f, const std::string& title, 
 
 bool RenderPng(const Scene& scene, int supersample, Rasterizer rasterizer,
                std::vector<unsigned char>* png, std::string* error) {
-  Image image;
+  thread_local Image image;  // reused: its buffer keeps its pages
   if (!scene.Render(supersample, rasterizer, &image, error)) return false;
   return EncodePng(image, png, error);
 }

@@ -38,6 +38,9 @@ void OnWarning(png_structp, png_const_charp) {}
 
 bool EncodePng(const Image& image, std::vector<unsigned char>* png, std::string* error) {
   png->clear();
+  // Plots compress to under a tenth of their pixels' bytes; reserving that avoids growing
+  // (and copying) the output at every chunk.
+  png->reserve(static_cast<std::size_t>(image.width) * image.height * 3 / 10 + 4096);
   std::string message;
   png_structp write = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, OnError, OnWarning);
   png_infop info = write ? png_create_info_struct(write) : nullptr;

@@ -54,10 +54,15 @@ void Scene::RasterizeBuiltIn(int ss, Image* out) const {
   const int band_rows = kBandRows * ss;
   const int bands = (height_ + kBandRows - 1) / kBandRows;
 
-  // Triangle setup once, binned by band in submission order.
-  std::vector<Tri> tris;
-  tris.reserve(xy_.size() / 6);
-  std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(bands));
+  // Kept per thread between pictures: fresh buffers of this size cost more in page faults
+  // than the drawing (perf).
+  thread_local std::vector<Tri> tris;
+  thread_local std::vector<std::uint32_t> bin_start, bin_index;
+  thread_local std::vector<std::uint32_t> band;
+  thread_local std::vector<std::uint16_t> column_sum;
+
+  // Triangle setup once; then binned by band, in submission order within each band.
+  tris.clear();
   for (const Batch& b : batches_) {
     int clip_c0 = 0, clip_c1 = ws, clip_r0 = 0, clip_r1 = hs;
     if (b.clipped) {
@@ -87,10 +92,22 @@ void Scene::RasterizeBuiltIn(int ss, Image* out) const {
       t.col0 = FirstCentreAtOrAfter(xmin, clip_c0, clip_c1);
       t.col1 = FirstCentreAtOrAfter(xmax, clip_c0, clip_c1);
       if (t.row0 >= t.row1 || t.col0 >= t.col1) continue;
-      const auto index = static_cast<std::uint32_t>(tris.size());
       tris.push_back(t);
-      for (int band = t.row0 / band_rows; band <= (t.row1 - 1) / band_rows; ++band) {
-        bins[static_cast<std::size_t>(band)].push_back(index);
+    }
+  }
+  bin_start.assign(static_cast<std::size_t>(bands) + 1, 0);
+  for (const Tri& t : tris) {
+    for (int bi = t.row0 / band_rows; bi <= (t.row1 - 1) / band_rows; ++bi) {
+      ++bin_start[static_cast<std::size_t>(bi) + 1];
+    }
+  }
+  for (std::size_t bi = 1; bi < bin_start.size(); ++bi) bin_start[bi] += bin_start[bi - 1];
+  bin_index.resize(bin_start.back());
+  {
+    std::vector<std::uint32_t> fill(bin_start.begin(), bin_start.end() - 1);
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      for (int bi = tris[i].row0 / band_rows; bi <= (tris[i].row1 - 1) / band_rows; ++bi) {
+        bin_index[fill[static_cast<std::size_t>(bi)]++] = static_cast<std::uint32_t>(i);
       }
     }
   }
@@ -101,19 +118,26 @@ void Scene::RasterizeBuiltIn(int ss, Image* out) const {
     const std::uint8_t bg[4] = {background_.r, background_.g, background_.b, 255};
     std::memcpy(&background_word, bg, 4);
   }
-  std::vector<std::uint32_t> band(static_cast<std::size_t>(ws) * band_rows);
-  std::vector<std::uint16_t> column_sum(static_cast<std::size_t>(ws) * 4);
+  band.resize(static_cast<std::size_t>(ws) * band_rows);
+  column_sum.resize(static_cast<std::size_t>(ws) * 4);
+  // (sum + n / 2) / n for every possible sum: a runtime divisor is a hardware division per
+  // channel, which was the box filter's largest cost.
   const unsigned n = static_cast<unsigned>(ss * ss);
+  std::vector<std::uint8_t> mean(255u * n + 1u);
+  for (unsigned sum = 0; sum < mean.size(); ++sum) {
+    mean[sum] = static_cast<std::uint8_t>((sum + n / 2) / n);
+  }
   out->width = width_;
   out->height = height_;
-  out->rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+  out->rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);  // every byte written below
 
   for (int bi = 0; bi < bands; ++bi) {
     const int r_begin = bi * band_rows, r_end = std::min(hs, r_begin + band_rows);
     std::fill(band.begin(), band.begin() + static_cast<std::ptrdiff_t>(r_end - r_begin) * ws,
               background_word);
-    for (const std::uint32_t index : bins[static_cast<std::size_t>(bi)]) {
-      const Tri& t = tris[index];
+    for (std::uint32_t j = bin_start[static_cast<std::size_t>(bi)];
+         j < bin_start[static_cast<std::size_t>(bi) + 1]; ++j) {
+      const Tri& t = tris[bin_index[j]];
       std::uint32_t word;
       std::memcpy(&word, t.rgba, 4);
       const unsigned a = t.rgba[3], ia = 255u - a;
@@ -161,9 +185,9 @@ void Scene::RasterizeBuiltIn(int ss, Image* out) const {
           s1 += col[1];
           s2 += col[2];
         }
-        dst[0] = static_cast<std::uint8_t>((s0 + n / 2) / n);
-        dst[1] = static_cast<std::uint8_t>((s1 + n / 2) / n);
-        dst[2] = static_cast<std::uint8_t>((s2 + n / 2) / n);
+        dst[0] = mean[s0];
+        dst[1] = mean[s1];
+        dst[2] = mean[s2];
       }
     }
   }

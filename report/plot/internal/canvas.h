@@ -5,6 +5,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -40,11 +43,30 @@ struct TextItem {
   bool vertical = false;  // rotated 90 degrees counter-clockwise (reads bottom to top)
 };
 
+/// Leaves elements a resize adds uninitialised: the rasterisers write every byte of a
+/// picture before anything reads it, and zeroing megabytes first was measurable.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  using std::allocator<T>::allocator;
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 /// An RGB picture, rows top to bottom.
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<std::uint8_t> rgb;  // width * height * 3
+  std::vector<std::uint8_t, UninitializedAllocator<std::uint8_t>> rgb;  // width * height * 3
   Rgb At(int x, int y) const {
     const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
@@ -54,6 +76,10 @@ struct Image {
 class Scene {
  public:
   Scene(int width_px, int height_px, Rgb background);
+  /// Hands its vertex buffers to the next Scene of this thread (canvas.cpp).
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
 
   int width() const { return width_; }
   int height() const { return height_; }
