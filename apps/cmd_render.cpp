@@ -17,6 +17,7 @@ struct RenderArgs {
   int width_px = 1600;
   bool force = false;
   std::string view;  // "xmin,ymin,xmax,ymax", m
+  std::string rasterizer = "builtin";
 };
 
 // "xmin,ymin,xmax,ymax" (m) to the view rectangle; false when it is not four numbers with
@@ -58,6 +59,8 @@ int Render(const RenderArgs& args) {
   }
   report::PlotOptions options;
   options.width_px = args.width_px;
+  options.rasterizer =
+      args.rasterizer == "osmesa" ? report::Rasterizer::kOsMesa : report::Rasterizer::kBuiltIn;
   if (!args.view.empty()) {
     std::pair<sim::Vec2, sim::Vec2> view;
     if (!ParseView(args.view, &view)) {
@@ -101,6 +104,10 @@ void AddRenderCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--view", args->view,
                   "Zoom: the world rectangle xmin,ymin,xmax,ymax (m) to draw; default the "
                   "scenario's plot.view, else its world bounds");
+  cmd->add_option("--rasterizer", args->rasterizer,
+                  "What draws the geometry: builtin (default; the same bytes on every machine) "
+                  "or osmesa (Mesa's off-screen OpenGL, the reference; docs/plots.md)")
+      ->check(CLI::IsMember({"builtin", "osmesa"}));
   cmd->callback([args, exit_code] { *exit_code = Render(*args); });
 }
 

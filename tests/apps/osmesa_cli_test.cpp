@@ -94,4 +94,31 @@ TEST_F(OsMesaCli, PicturesNeedNoOsMesa) {
   EXPECT_TRUE(fs::exists(dir_ / "run" / "trajectory.png"));
 }
 
+// `render --rasterizer osmesa` is the one way in: it maps libOSMesa and writes a picture of the
+// same size; a missing library is one line and exit 3 (an I/O failure, not bad input).
+TEST_F(OsMesaCli, RenderThroughOsMesaOnRequest) {
+  ASSERT_EQ(Run("", RunArgs("--no-png")).code, 0);
+  const std::string run_json = (dir_ / "run" / "run.json").string();
+  const Result builtin = Run("", "render " + run_json + " --out " + (dir_ / "a.png").string());
+  ASSERT_EQ(builtin.code, 0) << builtin.err;
+  EXPECT_EQ(builtin.loader.find("libOSMesa"), std::string::npos);
+  fs::remove_all(dir_ / "ld");
+  fs::create_directories(dir_ / "ld");
+  const Result gl = Run("", "render " + run_json + " --rasterizer osmesa --out " +
+                                (dir_ / "b.png").string());
+  ASSERT_EQ(gl.code, 0) << gl.err;
+  EXPECT_NE(gl.loader.find("libOSMesa"), std::string::npos);
+  // PNG IHDR: width and height at bytes 16-23, the same for both.
+  const std::string a = Slurp(dir_ / "a.png"), b = Slurp(dir_ / "b.png");
+  ASSERT_GT(a.size(), 24u);
+  ASSERT_GT(b.size(), 24u);
+  EXPECT_EQ(a.substr(16, 8), b.substr(16, 8));
+  const Result missing = Run("DEPBENCH_OSMESA_LIBRARY=/nonexistent/libOSMesa.so.8",
+                             "render " + run_json + " --rasterizer osmesa --out " +
+                                 (dir_ / "c.png").string());
+  EXPECT_NE(missing.code, 0);
+  EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "c.png"));
+}
+
 }  // namespace
