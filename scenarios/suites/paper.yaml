@@ -25,7 +25,8 @@ planners:
     params: {reach_margin: -1, goal_line_of_sight: false, visit_weight: 0, commit_bonus: 0,
              eps_floor: 0.35, turn_free_way: false, half_plane_gaps: false, keep_last: false,
              fallback_turn: false, rotate_in_place_angle: 3.141592653589793,
-             goal_reached_radius: 0}
+             goal_reached_radius: 0, dead_end_weight: 0, backout_distance: 0,
+             progress_slack: -1}
   - vph
   - vph_paper
   # The standard baselines (issue 14, docs/planners/): same robot, same motor limits.
