@@ -1,6 +1,8 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -8,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
+#include "sim/internal/clearance.h"
 #include "sim/internal/drive.h"
 #include "sim/internal/hash.h"
 #include "sim/internal/lidar.h"
@@ -128,81 +130,6 @@ class ContactCounter final : public b2ContactListener {
   std::vector<MoverContact> mover_begin_;
 };
 
-// Lower bound, metres, on the distance between anything inside AABB `a` and anything inside
-// AABB `b` (0 when they overlap).
-double AabbGap(const b2AABB& a, const b2AABB& b) {
-  const double dx = std::max({0.0, static_cast<double>(b.lowerBound.x - a.upperBound.x),
-                              static_cast<double>(a.lowerBound.x - b.upperBound.x)});
-  const double dy = std::max({0.0, static_cast<double>(b.lowerBound.y - a.upperBound.y),
-                              static_cast<double>(a.lowerBound.y - b.upperBound.y)});
-  return std::sqrt(dx * dx + dy * dy);
-}
-
-// A fixture child the broad phase reported, with the lower bound on its distance.
-struct ClearanceCandidate {
-  const b2Fixture* fixture;
-  int child;
-  double gap;  // m, AabbGap of the body's and the child's tight AABBs
-};
-
-// Collects the obstacle fixtures the broad phase reports near the body, with their AABB gaps.
-class CandidateCollector final : public b2QueryCallback {
- public:
-  CandidateCollector(const b2Body* robot, const b2AABB& body_box,
-                     std::vector<ClearanceCandidate>* out)
-      : robot_(robot), body_box_(body_box), out_(out) {}
-  bool ReportFixture(b2Fixture* fixture) override {
-    // The robot itself, and the moving obstacles (Simulation::MoverDistance measures those).
-    if (fixture->GetBody()->GetType() != b2_staticBody) return true;
-    // A chain reports once per child proxy, but the callback is not told which: take all
-    // its children the first time.
-    for (const ClearanceCandidate& c : *out_) {
-      if (c.fixture == fixture) return true;
-    }
-    const int children = fixture->GetShape()->GetChildCount();
-    for (int child = 0; child < children; ++child) {
-      out_->push_back({fixture, child, AabbGap(body_box_, fixture->GetAABB(child))});
-    }
-    return true;
-  }
-
- private:
-  const b2Body* robot_;
-  b2AABB body_box_;
-  std::vector<ClearanceCandidate>* out_;
-};
-
-// Exact distance (GJK, b2Distance, on the exact shapes) from the robot's true body polygon to
-// one obstacle child, 0 when touching.
-double BodyDistance(const b2Body* robot, const b2DistanceProxy& body, const b2Fixture& fixture,
-                    int child, const std::vector<internal::ObstacleShape>& shapes) {
-  const b2Shape* shape = fixture.GetShape();
-  b2DistanceInput in;
-  in.proxyA = body;
-  in.proxyB.Set(shape, child);
-  in.transformA = robot->GetTransform();
-  in.transformB = fixture.GetBody()->GetTransform();
-  // Skins are a Box2D artefact, not geometry: measure the polygons' cores, and take a
-  // circle's true radius off by hand (a static circle's fixture carries kCircleSkin).
-  in.useRadii = false;
-  b2SimplexCache cache;
-  cache.count = 0;
-  b2DistanceOutput out;
-  b2Distance(&out, &cache, &in);
-  double d = static_cast<double>(out.distance);
-  if (shape->GetType() == b2Shape::e_circle) {
-    d -= static_cast<double>(internal::IsObstacleFixture(fixture) ? internal::ShapeOf(fixture, shapes).circle.m_radius
-                                      : shape->m_radius);
-  }
-  return std::max(0.0, d);
-}
-
-// A candidate whose AABB gap exceeds the nearest distance found so far by more than this
-// (metres) cannot be nearer, and is not measured. The AABBs hold the exact shapes (and the
-// polygons' 1 cm skins besides), so the gap is a true lower bound; the margin only covers
-// GJK's float rounding (~1e-6 m at the coordinates of a scenario), which could otherwise put
-// a measured distance a hair below its own bound. The minimum is the same as measuring all.
-constexpr double kGapMargin = 1e-3;
 
 }  // namespace
 
@@ -238,8 +165,7 @@ struct Simulation::Impl {
       contacts.movers.reserve(16);
     }
     lidar.emplace(s.lidar, s.robot.geometry.lidar_mount, seed, caster.get());
-    body_proxy.Set(&body_shape, 0);
-    candidates.reserve(16);
+    clearance.emplace(&obstacle_shapes, body_shape);
   }
 
   // Robot frame pose with Box2D's unwrapped angle (for interpolation within a step).
@@ -249,6 +175,18 @@ struct Simulation::Impl {
             static_cast<double>(robot->GetAngle())};
   }
   double Time() const { return static_cast<double>(steps) * scenario.physics.dt; }
+  // cos and sin of `angle` (rad), kept for the last angle asked: the body's angle is asked
+  // again between steps (the log's speed) and at the next step's start.
+  void Heading(double angle, double* c, double* s) const {
+    if (!heading_known || std::bit_cast<std::uint64_t>(angle) != heading_bits) {
+      heading_known = true;
+      heading_bits = std::bit_cast<std::uint64_t>(angle);
+      heading_cos = std::cos(angle);
+      heading_sin = std::sin(angle);
+    }
+    *c = heading_cos;
+    *s = heading_sin;
+  }
 
   const Scenario& scenario;
   ContactCounter contacts_listener;  // declared before the world: outlives it
@@ -262,15 +200,17 @@ struct Simulation::Impl {
   internal::Odometry odometry;
   std::optional<internal::Lidar> lidar;  // needs the world and the robot body first
   b2PolygonShape body_shape;             // the true body polygon (clearance)
-  b2DistanceProxy body_proxy;            // of body_shape, for GJK
-  // Clearance's scratch list, kept so that the step loop does not allocate once warm.
-  mutable std::vector<ClearanceCandidate> candidates;
+  std::optional<internal::StaticClearance> clearance;  // needs the shapes first
   WheelState wheels;
   ContactStats contacts;
   bool was_touching = false;
   std::vector<bool> was_touching_mover;
   std::vector<Vec2> body_local = BodyPolygon(scenario.robot);  // the true body, robot frame
   std::int64_t steps = 0;
+  // Heading()'s memory: the bits of the last angle, its cos and sin.
+  mutable bool heading_known = false;
+  mutable std::uint64_t heading_bits = 0;
+  mutable double heading_cos = 0.0, heading_sin = 0.0;
 };
 
 Simulation::Simulation(const Scenario& scenario, std::uint64_t seed)
@@ -295,13 +235,17 @@ void Simulation::Step() {
                                      s.robot.wheel_max_accel, dt);
   w.right_speed = internal::MotorStep(w.right_speed, w.right_setpoint, s.robot.wheel_max_speed,
                                       s.robot.wheel_max_accel, dt);
+  // The heading's cos and sin at the step's start, once for the drive and the LiDAR.
+  const Pose2 before = m.RawPose();
+  double cos0 = 0.0, sin0 = 0.0;
+  m.Heading(before.theta, &cos0, &sin0);
   if (s.robot.drive == DriveModel::kTraction) {
-    m.traction.Apply(m.robot, w.left_speed, w.right_speed, dt);
+    m.traction.Apply(m.robot, w.left_speed, w.right_speed, dt, cos0, sin0);
   } else {
-    internal::SetIdealVelocity(m.robot, s.robot.geometry, w.left_speed, w.right_speed, dt);
+    internal::SetIdealVelocity(m.robot, s.robot.geometry, w.left_speed, w.right_speed, dt, cos0,
+                               sin0);
   }
   const double t0 = m.Time();
-  const Pose2 before = m.RawPose();
   if (m.movers) m.movers->Advance(t0, static_cast<double>(m.steps + 1) * dt, m.body_local);
   m.world.Step(static_cast<float>(dt), s.physics.velocity_iterations, s.physics.position_iterations);
   ++m.steps;
@@ -331,7 +275,7 @@ void Simulation::Step() {
 
   m.odometry.IntegrateWheels(w.left_speed, w.right_speed, dt);
   m.odometry.MaybeUpdate(t1);
-  m.lidar->Advance(t0, before, t1, m.RawPose());
+  m.lidar->Advance(t0, before, t1, m.RawPose(), cos0, sin0);
 }
 
 double Simulation::time() const { return impl_->Time(); }
@@ -346,8 +290,9 @@ Pose2 Simulation::true_pose() const {
 double Simulation::true_forward_speed() const {
   const b2Body* b = impl_->robot;
   const b2Vec2 v = b->GetLinearVelocityFromLocalPoint(b2Vec2(0.0f, 0.0f));  // axle centre
-  const double a = static_cast<double>(b->GetAngle());
-  return static_cast<double>(v.x) * std::cos(a) + static_cast<double>(v.y) * std::sin(a);
+  double c = 0.0, s = 0.0;
+  impl_->Heading(static_cast<double>(b->GetAngle()), &c, &s);
+  return static_cast<double>(v.x) * c + static_cast<double>(v.y) * s;
 }
 
 double Simulation::true_yaw_rate() const {
@@ -376,28 +321,7 @@ double Simulation::Clearance(double search_radius) const {
 }
 
 double Simulation::Clearance(double search_radius, double upper_bound) const {
-  const Impl& m = *impl_;
-  b2AABB body_box;
-  m.body_shape.ComputeAABB(&body_box, m.robot->GetTransform(), 0);
-  // Anything within `reach` of the body has its AABB within `reach` of the body's AABB.
-  const float grow = static_cast<float>(std::min(search_radius, upper_bound));
-  b2AABB box = body_box;
-  box.lowerBound -= b2Vec2(grow, grow);
-  box.upperBound += b2Vec2(grow, grow);
-  m.candidates.clear();
-  CandidateCollector collect(m.robot, body_box, &m.candidates);
-  m.world.QueryAABB(&collect, box);
-  // Nearest bound first: the first measurement then usually rules out all the others.
-  std::sort(m.candidates.begin(), m.candidates.end(),
-            [](const ClearanceCandidate& a, const ClearanceCandidate& b) { return a.gap < b.gap; });
-  double best = std::numeric_limits<double>::infinity();
-  for (const ClearanceCandidate& c : m.candidates) {
-    if (c.gap > best + kGapMargin) break;  // sorted: the rest are farther still
-    best = std::min(best, BodyDistance(m.robot, m.body_proxy, *c.fixture, c.child,
-                                       m.obstacle_shapes));
-    if (best <= 0.0) break;  // touching: nothing can be nearer
-  }
-  return std::min(best, search_radius);
+  return impl_->clearance->Distance(impl_->robot->GetTransform(), search_radius, upper_bound);
 }
 
 bool Simulation::StateFinite() const {

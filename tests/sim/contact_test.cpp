@@ -2,11 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "sim/rng.h"
 #include "sim/simulation.h"
+#include "suites/families.h"
 #include "tests/sim/sim_test_util.h"
 
 namespace depbench::sim {
@@ -157,6 +160,44 @@ TEST(Clearance, PrunedMinimumEqualsTheMinimumOverSingleObstacleWorlds) {
     if (got < 2.0) ++measured_below_radius;
   }
   EXPECT_EQ(measured_below_radius, 24);  // every pose exercised the pruning, none the clip
+}
+
+// The candidates come from a grid of the primitives' boxes (hundreds of cells here), and
+// the edge-normal bound sets polygons aside: from random poses all over a dense
+// layout of 120 obstacles and its walls, the value must still be the minimum over worlds
+// holding one obstacle each, bit for bit, with or without the runner's upper bound.
+TEST(Clearance, GridCandidatesInDenseClutterGiveTheMinimumOverSingleObstacleWorlds) {
+  suites::ClutterParams p;
+  p.count = 120;
+  const double scale = std::sqrt(120 / 8.0);
+  p.region_x_max = 1.5 + 7.0 * scale;
+  p.region_y_min = -2.5 * scale;
+  p.region_y_max = 2.5 * scale;
+  p.goal_x = p.region_x_max + 1.5;
+  p.size_max = 1.2;
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(suites::BuildClutter(p, 3, &s, &error)) << error;
+  const std::vector<Obstacle> obstacles = s.world.obstacles;
+  Rng rng(17);
+  int near = 0;
+  for (int k = 0; k < 16; ++k) {
+    s.start = Pose2{rng.Uniform(p.region_x_min, p.region_x_max),
+                    rng.Uniform(p.region_y_min, p.region_y_max),
+                    rng.Uniform(-std::numbers::pi, std::numbers::pi)};
+    const Simulation all(s, 1);
+    double expected = 2.0;
+    for (const Obstacle& o : obstacles) {
+      Scenario one = s;
+      one.world.obstacles = {o};
+      expected = std::min(expected, Simulation(one, 1).Clearance(2.0));
+    }
+    const double got = all.Clearance(2.0);
+    EXPECT_EQ(got, expected) << "pose " << k;
+    EXPECT_EQ(all.Clearance(2.0, got + 1e-4), got) << "pose " << k;
+    near += got > 0.0 && got < 2.0;
+  }
+  EXPECT_GE(near, 8);  // most poses measure a distance within the search radius
 }
 
 TEST(Walls, OuterCornerIsMitred) {
