@@ -28,12 +28,11 @@ double MotorStep(double speed, double setpoint, double max_speed, double max_acc
 }
 
 void SetIdealVelocity(b2Body* body, const planners::RobotGeometry& geometry, double left,
-                      double right, double dt) {
+                      double right, double dt, double cos_a, double sin_a) {
   const double r = geometry.wheel_radius;
   const double v = 0.5 * r * (right + left);                      // Eq. (3)
   const double omega = r * (right - left) / geometry.axle_track;  // Eq. (4), theta_dot
-  const double angle = static_cast<double>(body->GetAngle());
-  const Vec2 u(std::cos(angle), std::sin(angle));
+  const Vec2 u(cos_a, sin_a);
   const Vec2 n(-u.y(), u.x());
   const b2Vec2 o = body->GetPosition();
   const b2Vec2 g = body->GetWorldCenter();
@@ -71,9 +70,9 @@ TractionDrive::TractionDrive(const RobotConfig& robot, const MassProperties& mas
   inertia_ = mass.inertia;
 }
 
-void TractionDrive::Apply(b2Body* body, double left, double right, double dt) {
-  const double angle = static_cast<double>(body->GetAngle());
-  const Vec2 u(std::cos(angle), std::sin(angle));  // heading (wheel rolling direction)
+void TractionDrive::Apply(b2Body* body, double left, double right, double dt, double cos_a,
+                          double sin_a) {
+  const Vec2 u(cos_a, sin_a);  // heading (wheel rolling direction)
   const Vec2 n(-u.y(), u.x());                     // wheel axis, to the left
   const b2Vec2 o2 = body->GetPosition();
   const b2Vec2 g2 = body->GetWorldCenter();

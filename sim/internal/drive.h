@@ -17,9 +17,10 @@ double MotorStep(double speed, double setpoint, double max_speed, double max_acc
 
 /// kIdeal: sets the body's velocity from Eqs. (2)-(4) (NOTES.md reading of Eq. (4)):
 /// v = r (wR + wL) / 2 along the heading at the axle centre, omega = r (wR - wL) / track,
-/// integrated exactly over the step `dt` (the axle centre ends on the arc).
+/// integrated exactly over the step `dt` (the axle centre ends on the arc). `cos_a`, `sin_a`:
+/// cos and sin of the body's angle (the caller has them for the step already).
 void SetIdealVelocity(b2Body* body, const planners::RobotGeometry& geometry, double left,
-                      double right, double dt);
+                      double right, double dt, double cos_a, double sin_a);
 
 /// kTraction: wheel forces at the two contact points and castor drag, applied with
 /// b2Body::ApplyForce before the world step. Keeps the previous step's wheel impulses to
@@ -28,8 +29,9 @@ class TractionDrive {
  public:
   TractionDrive(const RobotConfig& robot, const MassProperties& mass);
 
-  /// Applies this step's forces for wheel speeds `left`, `right` (rad/s).
-  void Apply(b2Body* body, double left, double right, double dt);
+  /// Applies this step's forces for wheel speeds `left`, `right` (rad/s); `cos_a`, `sin_a`
+  /// are cos and sin of the body's angle.
+  void Apply(b2Body* body, double left, double right, double dt, double cos_a, double sin_a);
 
  private:
   // Wheels: 0 = left at y = +track/2, 1 = right at y = -track/2.

@@ -69,12 +69,14 @@ double Lidar::Cast(const b2Vec2& from, double dir_x, double dir_y) {
 }
 
 void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robot1) {
+  Advance(t0, robot0, t1, robot1, std::cos(robot0.theta), std::sin(robot0.theta));
+}
+
+void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robot1, double c0,
+                    double s0) {
   const int n = config_.beams;
   const double span = t1 - t0;
   const double turn = robot1.theta - robot0.theta;
-  // cos and sin of the step's start heading: one call per step, not per beam.
-  double c0 = 0.0, s0 = 0.0;
-  bool have_start = false;
   for (;;) {
     const double t = BeamTime(next_beam_);
     if (t > t1 + 1e-9 * span) break;
@@ -90,11 +92,6 @@ void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robo
     const double phi = s * turn;
     double c, sn;
     if (std::fabs(phi) <= kSeriesTurn) {
-      if (!have_start) {
-        c0 = std::cos(robot0.theta);
-        s0 = std::sin(robot0.theta);
-        have_start = true;
-      }
       const double p2 = phi * phi;
       const double cos_phi =
           1.0 - p2 * (0.5 - p2 * (1.0 / 24.0 - p2 * (1.0 / 720.0 - p2 * (1.0 / 40320.0))));

@@ -27,6 +27,9 @@ class Lidar {
   /// robot pose is interpolated linearly between `robot0` at t0 and `robot1` at t1 (theta
   /// unwrapped, as Box2D keeps it), which is exact to first order in the step.
   void Advance(double t0, const Pose2& robot0, double t1, const Pose2& robot1);
+  /// The same, given cos and sin of robot0.theta (the simulator has them for the step).
+  void Advance(double t0, const Pose2& robot0, double t1, const Pose2& robot1, double cos0,
+               double sin0);
 
   bool scan_ready() const { return ready_; }
   const planners::Scan& Take() {
