@@ -149,10 +149,14 @@ double StaticClearance::Distance(const b2Transform& body_xf, double search_radiu
   }
   // Every shape within `reach` of the body has its box within `reach` of the body's box.
   const double reach = std::min(search_radius, upper_bound) + kBoundMargin;
-  const int ix0 = std::clamp(static_cast<int>(std::floor((lo_x - reach - x0_) * inv_cell_)), 0, nx_ - 1);
-  const int ix1 = std::clamp(static_cast<int>(std::floor((hi_x + reach - x0_) * inv_cell_)), 0, nx_ - 1);
-  const int iy0 = std::clamp(static_cast<int>(std::floor((lo_y - reach - y0_) * inv_cell_)), 0, ny_ - 1);
-  const int iy1 = std::clamp(static_cast<int>(std::floor((hi_y + reach - y0_) * inv_cell_)), 0, ny_ - 1);
+  // Cell indices clamped in double first: a body far outside the grid (a run blowing up)
+  // must not overflow the int.
+  auto cell = [&](double at, double origin, int cells) {
+    return static_cast<int>(std::clamp(std::floor((at - origin) * inv_cell_), 0.0,
+                                       static_cast<double>(cells - 1)));
+  };
+  const int ix0 = cell(lo_x - reach, x0_, nx_), ix1 = cell(hi_x + reach, x0_, nx_);
+  const int iy0 = cell(lo_y - reach, y0_, ny_), iy1 = cell(hi_y + reach, y0_, ny_);
   if (++query_ == 0) {  // the stamps wrapped: forget them all
     std::fill(stamp_.begin(), stamp_.end(), 0);
     query_ = 1;
