@@ -4,7 +4,8 @@ file(GLOB _metrics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/metrics
      ${CMAKE_CURRENT_SOURCE_DIR}/shortest_path*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenario_json*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/suite*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run_json*.cpp)
 file(GLOB _plot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plot/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/html*.cpp)
-add_library(depbench_report_core STATIC ${_metrics_sources} ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cpp)
+add_library(depbench_report_core STATIC ${_metrics_sources} ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/json_text.cpp)
 target_include_directories(depbench_report_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(depbench_report_core PUBLIC depbench_sim nlohmann_json::nlohmann_json)
 

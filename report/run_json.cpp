@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "report/atomic_file.h"
+#include "report/json_text.h"
 #include "report/scenario_json.h"
 #include "sim/scenario_io.h"
 #include "sim/strict_yaml.h"
@@ -314,12 +315,7 @@ bool ReadRunDirectory(const std::string& run_json_path, sim::Scenario* scenario,
   constexpr std::size_t kMaxRunJsonBytes = 64u * 1024u * 1024u;
   if (!sim::yaml::ReadFile(run_json_path, kMaxRunJsonBytes, "run", &text, error)) return false;
   json run;
-  try {
-    run = json::parse(text);
-  } catch (const std::exception& e) {
-    if (error) *error = run_json_path + ": not valid JSON: " + e.what();
-    return false;
-  }
+  if (!ParseJsonText(run_json_path, text, &run, error)) return false;
   if (!sim::LoadScenarioFile((dir / "scenario.yaml").string(), scenario, error)) return false;
   *record = sim::RunRecord{};
   try {
@@ -421,8 +417,10 @@ bool ReadRunDirectory(const std::string& run_json_path, sim::Scenario* scenario,
   const std::filesystem::path cycles_path = dir / "cycles.json";
   if (std::filesystem::exists(cycles_path)) {
     if (!ReadFile(cycles_path.string(), &text, error)) return false;
+    json cycles;
+    if (!ParseJsonText(cycles_path.string(), text, &cycles, error)) return false;
     try {
-      for (const json& j : json::parse(text)) {
+      for (const json& j : cycles) {
         sim::PlanCycle c;
         c.t = j.at("t").get<double>();
         const json& pose = j.at("pose");

@@ -11,6 +11,7 @@
 #include "planners/error.h"
 #include "report/atomic_file.h"
 #include "report/difficulty.h"
+#include "report/json_text.h"
 #include "report/metrics.h"
 
 namespace depbench::report {
@@ -474,11 +475,7 @@ bool SummarizeRuns(const std::string& dir, const std::string& suite_name,
         std::string text;
         if (!ReadFile(path.string(), &text, error)) return false;
         json data;
-        try {
-          data = json::parse(text);
-        } catch (const json::exception& x) {
-          return Fail(error, path.string() + ": not a run file: " + x.what());
-        }
+        if (!ParseJsonText(path.string(), text, &data, error)) return false;
         if (!data.is_object() || !data.contains("outcome")) {
           return Fail(error, path.string() + ": not a run file (no 'outcome')");
         }

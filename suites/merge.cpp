@@ -9,6 +9,7 @@
 
 #include "planners/error.h"
 #include "report/atomic_file.h"
+#include "report/json_text.h"
 #include "sim/strict_yaml.h"
 #include "suites/runner.h"
 
@@ -53,8 +54,9 @@ bool ReadShardRecord(const std::string& dir, ShardRecord* r, std::string* error)
   const std::string path = (fs::path(dir) / "shard.json").string();
   std::string text;
   if (!sim::yaml::ReadFile(path, kMaxRecordBytes, "shard record", &text, error)) return false;
+  json j;
+  if (!report::ParseJsonText(path, text, &j, error)) return false;
   try {
-    const json j = json::parse(text);
     r->spec.index = j.at("shard").get<int>();
     r->spec.count = j.at("of").get<int>();
     r->jobs = j.at("jobs").get<std::size_t>();

@@ -241,6 +241,22 @@ TEST_F(Cli, MissingInputFilesAreOneLineWithThePosition) {
                        "file or directory (allowed: a readable file)\n");
 }
 
+// A run.json that is not JSON is one line with the line and column of the first bad byte.
+TEST_F(Cli, RenderOfInvalidRunJsonNamesTheLineAndColumn) {
+  fs::create_directories(dir_ / "bad");
+  const std::string path = (dir_ / "bad" / "run.json").string();
+  {
+    std::ofstream out(path);
+    out << "{\n  \"scenario\": \"clutter\",\n  \"seed\": 1,,\n}\n";
+  }
+  const Result render = Run("render " + path + " --out " + (dir_ / "r.png").string());
+  EXPECT_EQ(render.code, 2);
+  EXPECT_EQ(render.err.rfind("depbench: " + path + ":3:13: not valid JSON: syntax error", 0), 0u)
+      << render.err;
+  EXPECT_EQ(std::count(render.err.begin(), render.err.end(), '\n'), 1) << render.err;
+  EXPECT_FALSE(fs::exists(dir_ / "r.png"));
+}
+
 // render titles a suite's kept run with its label (trial_<k>.json beside the folder), as the
 // suite's own pictures do; a run folder of `run` keeps the planner's name.
 TEST_F(Cli, RenderTitlesASuiteRunWithItsLabel) {
