@@ -26,6 +26,8 @@ constexpr double kLegendColumn = 330.0;
 constexpr double kBottomMargin = 96.0;
 // Auto height: a plot area about 0.55 times as tall as the picture is wide.
 constexpr double kAspect = 0.55;
+// Narrowest bin band (px at width 1600) that fits an "n = 60" label; narrower gets "60".
+constexpr double kCountLabelMin = 90.0;
 
 // Okabe & Ito's colours without yellow (too pale on white) for the planners, in order.
 constexpr std::array<Rgb, 7> kPlannerColors = {{{0, 114, 178},
@@ -96,6 +98,13 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
     return Vec2(f.left + f.width() * (x - x_lo) / (x_hi - x_lo), f.bottom - f.height() * rate);
   };
 
+  int min_count = data.bins.front().worlds, max_count = min_count;
+  for (const auto& b : data.bins) {
+    min_count = std::min(min_count, b.worlds);
+    max_count = std::max(max_count, b.worlds);
+  }
+  const bool equal_counts = min_count == max_count;
+
   Scene scene(o.width_px, height, plot_colors::kBackground);
   // Bin boundaries, halfway between neighbouring bins, as faint bands of alternating shade.
   for (std::size_t b = 0; b < data.bins.size(); ++b) {
@@ -106,10 +115,15 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
     if (b % 2 == 1) {
       scene.Rect(to_px(lo, 0).x(), f.top, to_px(hi, 0).x(), f.bottom, Opaque({245, 245, 245}));
     }
-    scene.Text({"n = " + std::to_string(data.bins[b].worlds),
-                {0.5 * (to_px(lo, 0).x() + to_px(hi, 0).x()), f.top - 8.0 * u},
-                plot_internal::kTickSize * u, plot_internal::kMuted, HAlign::kCenter,
-                VAlign::kBaseline, false});
+    // Equal counts are said once, in the note; a band too narrow for "n = k" gets "k".
+    if (!equal_counts) {
+      const double band = to_px(hi, 0).x() - to_px(lo, 0).x();
+      const std::string count = std::to_string(data.bins[b].worlds);
+      scene.Text({band >= kCountLabelMin * u ? "n = " + count : count,
+                  {0.5 * (to_px(lo, 0).x() + to_px(hi, 0).x()), f.top - 8.0 * u},
+                  plot_internal::kTickSize * u, plot_internal::kMuted, HAlign::kCenter,
+                  VAlign::kBaseline, false});
+    }
   }
   // Grid, ticks, labels.
   for (int k = 0; k <= 10; k += 2) {
@@ -161,7 +175,10 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
       y += row;
     }
     y += 0.5 * row;
-    for (const char* line : {"bars: 95 % Wilson", "interval; bins hold", "equal world counts"}) {
+    const std::string counts =
+        equal_counts ? std::to_string(min_count) + " worlds each"
+                     : std::to_string(min_count) + "-" + std::to_string(max_count) + " worlds";
+    for (const std::string& line : {std::string("bars: 95 % Wilson"), std::string("interval; bins hold"), counts}) {
       scene.Text({line, {x, y + 0.5 * row}, plot_internal::kTickSize * u, plot_internal::kMuted,
                   HAlign::kLeft, VAlign::kMiddle, false});
       y += 0.8 * row;

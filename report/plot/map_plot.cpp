@@ -38,6 +38,9 @@ constexpr double kLegendMinHeight = 580.0;  // 11 legend rows and a 120 px colou
 // so a long corridor running north stays a picture rather than a scroll.
 constexpr double kMaxMapAspect = 1.25;
 
+constexpr double kTruePathWidth = 3.5;
+constexpr double kOdometryWidth = 2.4;
+
 struct Content {
   bool odometry = false;
   bool footprints = false;
@@ -48,6 +51,19 @@ struct Content {
   bool collision = false;
   bool movers = false;
 };
+
+// The odometry path is drawn under the true path, so where the two coincide it is hidden;
+// it is drawn (and listed in the legend) only where some sample sits at least a pixel
+// outside the true path's line.
+bool OdometryShows(const sim::RunRecord& run, const WorldToPixel& m, double u) {
+  const double visible_px = 0.5 * (kTruePathWidth - kOdometryWidth) * u + 1.0;
+  for (const auto& s : run.trajectory) {
+    if ((m.ToPixel(s.odom.position()) - m.ToPixel(s.truth.position())).norm() >= visible_px) {
+      return true;
+    }
+  }
+  return false;
+}
 
 std::string Seconds(double t) { return plot_internal::Format("%.1f s", t); }
 
@@ -322,11 +338,11 @@ void DrawPanel(Scene& scene, const sim::Scenario& scenario, const sim::RunRecord
     }
   }
 
-  if (o.show_odometry && run.trajectory.size() >= 2) {
+  if (o.show_odometry && run.trajectory.size() >= 2 && OdometryShows(run, m, u)) {
     std::vector<Vec2> odom;
     for (const auto& s : run.trajectory) odom.push_back(s.odom.position());
     for (const auto& part : PixelPath(odom, m, 0.75)) {
-      scene.DashedPolyline(part, 2.4 * u, 11.0 * u, 7.0 * u, Opaque(plot_colors::kOdometry));
+      scene.DashedPolyline(part, kOdometryWidth * u, 11.0 * u, 7.0 * u, Opaque(plot_colors::kOdometry));
     }
     content->odometry = true;
   }
@@ -334,7 +350,7 @@ void DrawPanel(Scene& scene, const sim::Scenario& scenario, const sim::RunRecord
     std::vector<Vec2> truth;
     for (const auto& s : run.trajectory) truth.push_back(s.truth.position());
     for (const auto& part : PixelPath(truth, m, 0.75)) {
-      scene.Polyline(part, 3.5 * u, Opaque(plot_colors::kTruePath));
+      scene.Polyline(part, kTruePathWidth * u, Opaque(plot_colors::kTruePath));
     }
   }
 

@@ -284,6 +284,32 @@ TEST(TrajectoryPng, MarkersAndPathSitWhereTheMappingSays) {
   EXPECT_GT(DistinctColours(d), 100u);
 }
 
+// The odometry path lies under the true path: where odometry is exact it would be hidden, so
+// it is neither drawn nor listed; 0.3 m of drift (33 px) shows it, line and legend swatch.
+TEST(TrajectoryPng, OdometryPathOnlyWhereItShows) {
+  const sim::Scenario s = StraightScenario();
+  PlotOptions o;
+  o.footprint_every_s = 0.0;
+  auto odometry_pixels = [&](const sim::RunRecord& r) {
+    std::vector<unsigned char> png;
+    std::string error;
+    EXPECT_TRUE(RenderTrajectoryPng(s, r, o, &png, &error)) << error;
+    const Decoded d = Decode(png);
+    int n = 0;
+    for (int y = 0; y < d.height; ++y) {
+      for (int x = 0; x < d.width; ++x) n += d.At(x, y) == plot_colors::kOdometry ? 1 : 0;
+    }
+    return n;
+  };
+  sim::RunRecord exact = StraightRun(2.5, "dep");
+  EXPECT_EQ(odometry_pixels(exact), 0);
+  sim::RunRecord drift = exact;
+  for (std::size_t i = drift.trajectory.size() / 2; i < drift.trajectory.size(); ++i) {
+    drift.trajectory[i].odom.y += 0.3;
+  }
+  EXPECT_GT(odometry_pixels(drift), 200);
+}
+
 TEST(TrajectoryPng, EvasionPointsAndTargetsInTheirColours) {
   const sim::Scenario s = StraightScenario();
   sim::RunRecord r = StraightRun(2.5, "dep");
@@ -647,6 +673,26 @@ TEST(SuccessByDifficultyPng, PointsWhereTheBinsAndRatesSay) {
   std::vector<unsigned char> again;
   ASSERT_TRUE(RenderSuccessByDifficultyPng(TwoBins(), PlotOptions{}, &again, &error)) << error;
   EXPECT_EQ(png, again);
+}
+
+// Bins of equal counts are said once, in the note (no row of "n = 60" over the plot); unequal
+// counts are labelled per bin in the band between the title and the frame (y 60-94 px).
+TEST(SuccessByDifficultyPng, CountsPerBinOnlyWhenTheyDiffer) {
+  auto band_ink = [](const SuccessByDifficulty& data) {
+    std::vector<unsigned char> png;
+    std::string error;
+    EXPECT_TRUE(RenderSuccessByDifficultyPng(data, PlotOptions{}, &png, &error)) << error;
+    const Decoded d = Decode(png);
+    int n = 0;
+    for (int y = 60; y < 94; ++y) {
+      for (int x = 118; x < 1270; ++x) n += d.At(x, y) == plot_colors::kBackground ? 0 : 1;
+    }
+    return n;
+  };
+  SuccessByDifficulty data = TwoBins();
+  EXPECT_EQ(band_ink(data), 0);
+  data.bins[1].worlds = 61;
+  EXPECT_GT(band_ink(data), 50);
 }
 
 TEST(SuccessByDifficultyPng, NothingToDrawIsAnError) {
