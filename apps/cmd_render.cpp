@@ -40,13 +40,19 @@ bool ParseView(const std::string& text, std::pair<sim::Vec2, sim::Vec2>* out) {
   return true;
 }
 
-// A suite's kept run DIR/runs/<label>/<scenario>/trial_<k>/run.json has the planner's name
-// only; its label (dep.jackal, dep_paper) is in the sibling trial_<k>.json. The label, or
-// empty for a folder `run` wrote.
+// A suite's kept run names its label (dep.jackal, dep_paper) in run.json; folders of older
+// suites have it only in the sibling trial_<k>.json. The label, or empty for a folder `run`
+// wrote.
 std::string SuiteLabel(const std::string& run_json) {
+  std::string text;
+  if (report::ReadFile(run_json, &text, nullptr)) {
+    const nlohmann::json run = nlohmann::json::parse(text, nullptr, false);
+    if (run.is_object() && run.contains("label") && run["label"].is_string()) {
+      return run["label"].get<std::string>();
+    }
+  }
   const std::filesystem::path folder = std::filesystem::path(run_json).parent_path();
   if (folder.filename().string().rfind("trial_", 0) != 0) return "";
-  std::string text;
   const std::filesystem::path sibling =
       folder.parent_path() / (folder.filename().string() + ".json");
   if (!report::ReadFile(sibling.string(), &text, nullptr)) return "";

@@ -303,8 +303,10 @@ bool WriteRunDirectory(const std::string& dir, const sim::Scenario& scenario,
     return false;
   }
   // run.json last: its presence means the run's files are complete (suites resume on it).
-  return WriteFileAtomic(base + "run.json", RunToJson(scenario, record, metrics, cpu).dump(2) + "\n",
-                         error);
+  json run = RunToJson(scenario, record, metrics, cpu);
+  if (!files.label.empty()) run["label"] = files.label;
+  if (!files.robot.empty()) run["robot"] = files.robot;
+  return WriteFileAtomic(base + "run.json", run.dump(2) + "\n", error);
 }
 
 bool ReadRunDirectory(const std::string& run_json_path, sim::Scenario* scenario,

@@ -45,6 +45,10 @@ struct RunFiles {
   bool trajectory_csv = true;
   bool cycles_json = true;
   bool scenario_yaml = true;
+  /// A suite's label and robot name for the run (dep_paper, dep.jackal; "jackal"), written
+  /// into run.json as "label" and "robot" when not empty, so a kept run names itself.
+  std::string label;
+  std::string robot;
 };
 
 /// Writes the run's files into `dir` (created if missing), each atomically.

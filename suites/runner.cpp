@@ -575,16 +575,19 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
                 keep == KeepRuns::kAll ||
                 (keep != KeepRuns::kNone && job.trial == 0) ||
                 (keep == KeepRuns::kFailures && rec.outcome != sim::Outcome::kSuccess);
+            report::RunFiles files;
+            files.label = planner.label;
+            if (planner.robot >= 0) {
+              files.robot = suite.robots[static_cast<std::size_t>(planner.robot)].name;
+            }
             if (io_ok && kept) {
               const fs::path folder = group / ("trial_" + std::to_string(job.trial));
               io_ok = EnsureRealFolder(root, folder, &why) &&
                       report::WriteRunDirectory((root / folder).string(), inst.scenario, rec,
-                                                metrics, &cpu, report::RunFiles{}, &why);
+                                                metrics, &cpu, files, &why);
             }
-            j["label"] = planner.label;
-            if (planner.robot >= 0) {
-              j["robot"] = suite.robots[static_cast<std::size_t>(planner.robot)].name;
-            }
+            j["label"] = files.label;
+            if (!files.robot.empty()) j["robot"] = files.robot;
             j["trial"] = job.trial;
             text = j.dump() + "\n";
           } catch (const std::exception& e) {

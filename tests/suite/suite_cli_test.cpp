@@ -338,6 +338,29 @@ TEST_F(SuiteCli, PicturesAreTheSameBytesAtAnyThreadCountAndProgressIsPlainLines)
   EXPECT_NE(log.find("suite: pictures 3/3 (100 %), "), std::string::npos) << log;
 }
 
+// With a robot file, a kept run.json names the label and the robot, as its record does.
+TEST_F(SuiteCli, AKeptRunNamesItsLabelAndRobot) {
+  const std::string suite = (dir_ / "robot.yaml").string();
+  std::ofstream(suite) << "name: robot\ntrials: 1\nscenarios:\n"
+                          "  - family: clutter\n    params: {count: 3, time_limit: 5}\n"
+                          "planners: [dep]\nrobots:\n"
+                          "  - {file: " + std::string(DEPBENCH_SOURCE_DIR) +
+                              "/robots/turtlebot3_burger.yaml, name: tb3}\n";
+  ASSERT_EQ(Cli("suite " + suite + " --no-png --keep all --out " + (dir_ / "r").string()), 0) << Stderr();
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "r" / "runs")) {
+    if (e.path().filename() == "run.json") runs.push_back(e.path());
+  }
+  ASSERT_EQ(runs.size(), 1u);
+  std::string text, record;
+  ASSERT_TRUE(ReadFile(runs[0].string(), &text, nullptr));
+  ASSERT_TRUE(ReadFile(runs[0].parent_path().string() + ".json", &record, nullptr));
+  const json run = json::parse(text), flat = json::parse(record);
+  EXPECT_EQ(run.at("robot"), "tb3");
+  EXPECT_EQ(run.at("label"), flat.at("label"));
+  EXPECT_EQ(flat.at("robot"), "tb3");
+}
+
 TEST_F(SuiteCli, KeepChoosesWhichRunsKeepTheirFolders) {
   // Folders trial_<k>/ under runs/, and the outcome of each run by its trial_<k>.json.
   auto folders = [&](const std::string& out) {
@@ -368,6 +391,15 @@ TEST_F(SuiteCli, KeepChoosesWhichRunsKeepTheirFolders) {
   }
   EXPECT_EQ(folders("default"), expected);
   EXPECT_GE(expected.size(), 4u);
+  // A kept folder's run.json names its label (vph_fast runs the planner vph); no robot file here.
+  for (const char* g : {"dep/clutter", "vph_fast/l_corridor"}) {
+    std::string text;
+    ASSERT_TRUE(ReadFile((dir_ / "all" / "runs" / g / "trial_1" / "run.json").string(), &text,
+                         nullptr)) << g;
+    const json run = json::parse(text);
+    EXPECT_EQ(run.at("label"), fs::path(g).parent_path().string()) << g;
+    EXPECT_FALSE(run.contains("robot")) << g;
+  }
   // Each group's config, once: the four groups.
   for (const char* g : {"dep/clutter", "dep/l_corridor", "vph_fast/clutter", "vph_fast/l_corridor"}) {
     std::string text;
