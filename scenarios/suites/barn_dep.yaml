@@ -64,11 +64,13 @@ planners:
   - {label: dep_no_progress, planner: dep, params: {progress_slack: -1}}
   - {label: dep_round1, planner: dep, params: {backout_distance: 0, dead_end_weight: 0, progress_slack: -1}}
   # Issue 18, third round (docs/dep.md, "Repeated visits", "Dwelling", "Braking", "Stopping
-  # before a turn"): each switched alone, and all four off (the second round's dep).
+  # before a turn", "Keeping a turn's target"): each switched alone, and all five off (the
+  # second round's dep).
   - {label: dep_no_visit_count, planner: dep, params: {visit_cap: 1}}
   - {label: dep_no_dwell, planner: dep, params: {dwell_time: 0}}
   - {label: dep_no_brake, planner: dep, params: {brake_time: 0}}
   - {label: dep_no_stop_turn, planner: dep, params: {stop_before_turn: false}}
+  - {label: dep_no_turn_keep, planner: dep, params: {turn_keep_distance: 0}}
   - {label: dep_round2, planner: dep, params: {visit_cap: 1, dwell_time: 0, brake_time: 0, stop_before_turn: false, turn_keep_distance: 0}}
   - label: dep_paper
     planner: dep
