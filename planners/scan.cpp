@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "planners/geometry.h"
@@ -26,8 +27,11 @@ bool IsFullCircle(const Scan& scan) {
 }
 
 bool FullCircleMemo::IsFullCircle(const Scan& scan) {
+  // Bytes, not ==: a byte-equal copy of a remembered layout closes the circle as it did
+  // (NaN is never remembered), and a -0.0 for 0.0 only takes the full check below.
   if (valid_ && scan.ranges.size() == beams_ && scan.angles.size() == angles_.size() &&
-      std::equal(scan.angles.begin(), scan.angles.end(), angles_.begin())) {
+      (angles_.empty() || std::memcmp(scan.angles.data(), angles_.data(),
+                                      angles_.size() * sizeof(double)) == 0)) {
     return true;
   }
   if (!planners::IsFullCircle(scan)) return false;

@@ -164,7 +164,8 @@ class DepPlanner final : public Planner {
   }
 
   PlannerOutput Plan(const PlannerInput& in) override;
-  // The six steps and our additions, one cycle (Plan adds dead ends and backing out).
+  // The six steps and our additions, one cycle (Plan adds dead ends and backing out). `in`
+  // here and below is Plan's input in the full-circle layout (FullCircleInput).
   PlannerOutput PlanCycle(const PlannerInput& in);
   // Steps 3-4 (Eqs. (16)-(23)) with the given C_min and d_IntPoint: segments_, the evasion
   // layers and the evasion candidates (appended to candidates_).
@@ -221,7 +222,8 @@ class DepPlanner final : public Planner {
   int MarkDeadEnd(const Pose2& pose, const RobotGeometry& robot);
   // One cycle of backing out; false when it is over (far enough, or the rear is not free).
   bool BackOut(const PlannerInput& in, PlannerOutput* out);
-  // body_points_: every return of `in`'s (full-circle) scan in the robot frame.
+  // body_points_: every return of `in`'s (full-circle) scan in the robot frame; from the
+  // rings' points when this cycle built them (the same bits, dep::BodyPoints).
   void BuildBodyPoints(const PlannerInput& in);
   // Ours (docs/dep.md, "Braking"): caps a tracking output's speed by the free straight sweep
   // ahead of the body.
@@ -476,29 +478,18 @@ int DepPlanner::MarkDeadEnd(const Pose2& pose, const RobotGeometry& robot) {
 }
 
 void DepPlanner::BuildBodyPoints(const PlannerInput& in) {
-  const Scan& scan = in.scan;
-  const int n = static_cast<int>(scan.size());
-  table_.Build(n);
-  body_points_.clear();
-  // ToParent(lidar_mount, .) with the mount's cos and sin taken once, not per beam.
-  const Pose2& mount = in.robot.lidar_mount;
-  const double c = std::cos(mount.theta);
-  const double s = std::sin(mount.theta);
-  for (int i = 0; i < n; ++i) {
-    if (!dep::IsCollisionBeam(scan, i, std::numeric_limits<double>::infinity())) continue;
-    const double d = scan.ranges[static_cast<std::size_t>(i)];
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double lx = d * table_.cos[k], ly = d * table_.sin[k];
-    body_points_.emplace_back(mount.x + c * lx - s * ly, mount.y + s * lx + c * ly);
+  if (rings_fresh_) {
+    dep::BodyPoints(rings_.InInputOrder(), in.robot.lidar_mount, &body_points_);
+    return;
   }
+  table_.Build(static_cast<int>(in.scan.size()));
+  dep::BodyPoints(in.scan, table_, in.robot.lidar_mount, &body_points_);
 }
 
-PlannerOutput DepPlanner::Brake(const PlannerInput& given, PlannerOutput out) {
-  if (config_.brake_time <= 0.0 || out.motion != Motion::kTrack || !IsFinite(given.pose)) {
+PlannerOutput DepPlanner::Brake(const PlannerInput& in, PlannerOutput out) {
+  if (config_.brake_time <= 0.0 || out.motion != Motion::kTrack || !IsFinite(in.pose)) {
     return out;
   }
-  Scan full_circle;
-  const PlannerInput in = FullCircleInput(given, &full_circle, &full_circle_memo_);
   BuildBodyPoints(in);
   // Only clearances under brake_time * the top speed can bind (the PD never exceeds it).
   const double top = in.limits.wheel_max_speed * in.robot.wheel_radius;
@@ -535,15 +526,16 @@ bool DepPlanner::BackOut(const PlannerInput& in, PlannerOutput* out) {
 }
 
 PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
+  Scan full_circle;  // filled only for a scan that does not close the circle
+  const PlannerInput in = FullCircleInput(given, &full_circle, &full_circle_memo_);
+  rings_fresh_ = false;  // the rings are last cycle's until PlanCycle builds them
   if (backing_) {
-    Scan full_circle;
-    const PlannerInput in = FullCircleInput(given, &full_circle, &full_circle_memo_);
     PlannerOutput out;
     if (IsFinite(in.pose) && BackOut(in, &out)) return out;
     backing_ = false;
   }
   blocked_ = false;
-  PlannerOutput out = Brake(given, PlanCycle(given));
+  PlannerOutput out = Brake(in, PlanCycle(in));
   // Ours (docs/dep.md, "Stopping before a turn"): the PD's forward speed carried the front
   // corner into the obstacle at the start of a turn on the spot.
   // Judged only before a turn starts: once turning, odometry's speed noise (it can exceed
@@ -551,7 +543,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
   constexpr double kStillV = 0.02;  // m/s, as backing out's
   if (out.motion != Motion::kRotateInPlace) {
     turning_ = false;
-  } else if (config_.stop_before_turn && !turning_ && given.velocity.v > kStillV) {
+  } else if (config_.stop_before_turn && !turning_ && in.velocity.v > kStillV) {
     out.motion = Motion::kStop;
   } else {
     turning_ = true;
@@ -561,10 +553,8 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
   }
   // Ours (docs/dep.md, "Dead ends", "Backing out"): blocked both ways. Mark the place, and
   // back out of it unless it has been tried kMaxBackouts times.
-  const int hits = MarkDeadEnd(given.pose, given.robot);
+  const int hits = MarkDeadEnd(in.pose, in.robot);
   if (config_.backout_distance <= 0.0 || hits > kMaxBackouts) return out;
-  Scan full_circle;
-  const PlannerInput in = FullCircleInput(given, &full_circle, &full_circle_memo_);
   backout_start_ = in.pose.position();
   PlannerOutput back;
   if (!BackOut(in, &back)) return out;  // the rear is not free either: stop, as before
@@ -576,9 +566,7 @@ PlannerOutput DepPlanner::Plan(const PlannerInput& given) {
   return back;
 }
 
-PlannerOutput DepPlanner::PlanCycle(const PlannerInput& given) {
-  Scan full_circle;  // filled only for a scan that does not close the circle
-  const PlannerInput in = FullCircleInput(given, &full_circle, &full_circle_memo_);
+PlannerOutput DepPlanner::PlanCycle(const PlannerInput& in) {
   diagnostics_.Clear();
   candidates_.clear();
   goal_visible_ = false;
@@ -652,8 +640,11 @@ PlannerOutput DepPlanner::PlanCycle(const PlannerInput& given) {
     rings_.Build(returns_, scan.ranges, table_, ToLocal(lidar, in.pose.position()));
     rings_fresh_ = true;
   }
-  const dep::Visibility vis = dep::CheckGoalVisible(sight ? returns_ : collision_, scan.ranges,
-                                                    table_, min_range, lidar, goal, d_int);
+  // The rings hold every return's point already (built above whenever `sight`).
+  const dep::Visibility vis =
+      sight ? dep::CheckGoalVisible(rings_.InInputOrder(), min_range, lidar, goal, d_int)
+            : dep::CheckGoalVisible(collision_, scan.ranges, table_, min_range, lidar, goal,
+                                    d_int);
   goal_visible_ = vis.visible();
   if (vis.visible()) {
     candidates_.push_back(dep::ScoreCandidate(goal, in.pose, goal, config_, true));

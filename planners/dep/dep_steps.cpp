@@ -55,20 +55,31 @@ double DetectCollisions(const Scan& scan, double d_max, std::vector<int>* collis
 
 double DetectReturns(const Scan& scan, double d_max, std::vector<int>* collision,
                      std::vector<int>* returns) {
-  collision->clear();
-  returns->clear();
-  double min_range = std::numeric_limits<double>::infinity();
-  const int n = static_cast<int>(scan.size());
+  // Written into place without branches (an index is stored, then kept or overwritten), the
+  // same test as IsCollisionBeam: once per plan over every beam, so its cost counts.
+  const std::size_t n = scan.ranges.size();
+  collision->resize(n);
+  returns->resize(n);
+  int* const c = collision->data();
+  int* const r = returns->data();
+  const double* const ranges = scan.ranges.data();
+  const double range_min = scan.range_min;
   const double inf = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < n; ++i) {
-    if (!IsCollisionBeam(scan, i, inf)) continue;
-    returns->push_back(i);
-    const double d = scan.ranges[static_cast<std::size_t>(i)];
-    if (d <= d_max) {
-      collision->push_back(i);
-      min_range = std::min(min_range, d);
-    }
+  double min_range = inf;
+  std::size_t nc = 0;
+  std::size_t nr = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = ranges[i];
+    const bool is_return = d != kNoReturn && d > range_min && d <= inf;
+    const bool is_collision = is_return && d <= d_max;
+    r[nr] = static_cast<int>(i);
+    nr += is_return ? 1 : 0;
+    c[nc] = static_cast<int>(i);
+    nc += is_collision ? 1 : 0;
+    min_range = is_collision && d < min_range ? d : min_range;  // std::min's choice
   }
+  collision->resize(nc);
+  returns->resize(nr);
   return min_range;
 }
 
@@ -158,24 +169,52 @@ EvasionPair EvasionPoints(const Segment& segment, std::span<const double> ranges
   return pair;
 }
 
-bool CorridorFree(std::span<const int> collision, std::span<const double> ranges,
-                  const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
-                  double half_width) {
+namespace {
+
+// CorridorFree's test over `count` points, point(m, &qx, &qy) giving the m-th in the LiDAR
+// frame (false: skip it); both overloads share it so they agree bit for bit.
+template <typename PointOf>
+bool CorridorFreeOf(std::size_t count, const PointOf& point_of, const Pose2& lidar_pose,
+                    const Vec2& point, double half_width) {
   const Vec2 g = ToLocal(lidar_pose, point);  // the corridor's axis in the LiDAR frame
   const double length = g.norm();
   if (!(length > 1e-9)) return true;
   const double ux = g.x() / length;
   const double uy = g.y() / length;
-  for (const int i : collision) {
-    if (i < 0 || i >= table.beam_count) continue;  // table from another scan: cannot happen in Plan
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double qx = ranges[k] * table.cos[k];
-    const double qy = ranges[k] * table.sin[k];
+  for (std::size_t m = 0; m < count; ++m) {
+    double qx, qy;
+    if (!point_of(m, &qx, &qy)) continue;
     const double along = qx * ux + qy * uy;
     if (along < 0.0 || along > length) continue;
     if (std::abs(ux * qy - uy * qx) < half_width) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool CorridorFree(std::span<const int> collision, std::span<const double> ranges,
+                  const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
+                  double half_width) {
+  const auto point_of = [&](std::size_t m, double* qx, double* qy) {
+    const int i = collision[m];
+    if (i < 0 || i >= table.beam_count) return false;  // table from another scan: not in Plan
+    const std::size_t k = static_cast<std::size_t>(i);
+    *qx = ranges[k] * table.cos[k];
+    *qy = ranges[k] * table.sin[k];
+    return true;
+  };
+  return CorridorFreeOf(collision.size(), point_of, lidar_pose, point, half_width);
+}
+
+bool CorridorFree(std::span<const Vec2> points, const Pose2& lidar_pose, const Vec2& point,
+                  double half_width) {
+  const auto point_of = [&](std::size_t m, double* qx, double* qy) {
+    *qx = points[m].x();
+    *qy = points[m].y();
+    return true;
+  };
+  return CorridorFreeOf(points.size(), point_of, lidar_pose, point, half_width);
 }
 
 void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
@@ -190,15 +229,24 @@ void ReturnPoints(std::span<const int> returns, std::span<const double> ranges,
 
 void ReturnRings::Build(std::span<const int> returns, std::span<const double> ranges,
                         const BeamTable& table, const Vec2& origin) {
-  ReturnPoints(returns, ranges, table, &scratch_);
-  ring_of_.clear();
+  // ReturnPoints and each point's ring in one pass, written into place.
+  in_order_.resize(returns.size());
+  ring_of_.resize(returns.size());
   int count[kRings] = {};
-  for (const Vec2& p : scratch_) {
+  std::size_t kept = 0;
+  for (const int i : returns) {
+    if (i < 0 || i >= table.beam_count) continue;  // as ReturnPoints
+    const std::size_t k = static_cast<std::size_t>(i);
+    const Vec2 p(ranges[k] * table.cos[k], ranges[k] * table.sin[k]);
     const double q = (p - origin).squaredNorm() * (1.0 / kRingArea);  // no square root
     const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
-    ring_of_.push_back(r);
+    in_order_[kept] = p;
+    ring_of_[kept] = r;
+    ++kept;
     ++count[r];
   }
+  in_order_.resize(kept);
+  ring_of_.resize(kept);
   int start[kRings];
   int sum = 0;
   for (int r = 0; r < kRings; ++r) {
@@ -206,9 +254,9 @@ void ReturnRings::Build(std::span<const int> returns, std::span<const double> ra
     sum += count[r];
     ring_end_[r] = sum;
   }
-  points_.resize(scratch_.size());
-  for (std::size_t k = 0; k < scratch_.size(); ++k) {
-    points_[static_cast<std::size_t>(start[ring_of_[k]]++)] = scratch_[k];
+  points_.resize(kept);
+  for (std::size_t k = 0; k < kept; ++k) {
+    points_[static_cast<std::size_t>(start[ring_of_[k]]++)] = in_order_[k];
   }
 }
 
@@ -357,6 +405,42 @@ Visibility CheckGoalVisible(std::span<const int> collision, std::span<const doub
   v.closer = (goal - lidar_pose.position()).norm() < min_collision_range;
   v.corridor_free = CorridorFree(collision, ranges, table, lidar_pose, goal, half_width);
   return v;
+}
+
+Visibility CheckGoalVisible(std::span<const Vec2> points, double min_collision_range,
+                            const Pose2& lidar_pose, const Vec2& goal, double half_width) {
+  Visibility v;
+  v.closer = (goal - lidar_pose.position()).norm() < min_collision_range;
+  v.corridor_free = CorridorFree(points, lidar_pose, goal, half_width);
+  return v;
+}
+
+void BodyPoints(std::span<const Vec2> lidar_points, const Pose2& mount,
+                std::vector<Vec2>* points) {
+  // ToParent(mount, .) with the mount's cos and sin taken once, not per point.
+  const double c = std::cos(mount.theta);
+  const double s = std::sin(mount.theta);
+  points->resize(lidar_points.size());
+  Vec2* const out = points->data();
+  for (std::size_t m = 0; m < lidar_points.size(); ++m) {
+    const double lx = lidar_points[m].x(), ly = lidar_points[m].y();
+    out[m] = Vec2(mount.x + c * lx - s * ly, mount.y + s * lx + c * ly);
+  }
+}
+
+void BodyPoints(const Scan& scan, const BeamTable& table, const Pose2& mount,
+                std::vector<Vec2>* points) {
+  const double c = std::cos(mount.theta);
+  const double s = std::sin(mount.theta);
+  points->clear();
+  const int n = std::min(static_cast<int>(scan.size()), table.beam_count);
+  for (int i = 0; i < n; ++i) {
+    if (!IsCollisionBeam(scan, i, std::numeric_limits<double>::infinity())) continue;
+    const std::size_t k = static_cast<std::size_t>(i);
+    const double d = scan.ranges[k];
+    const double lx = d * table.cos[k], ly = d * table.sin[k];
+    points->emplace_back(mount.x + c * lx - s * ly, mount.y + s * lx + c * ly);
+  }
 }
 
 Candidate ScoreCandidate(const Vec2& point, const Pose2& robot_pose, const Vec2& goal,

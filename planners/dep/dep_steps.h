@@ -118,6 +118,10 @@ EvasionPair EvasionPoints(const Segment& segment, std::span<const double> ranges
 bool CorridorFree(std::span<const int> collision, std::span<const double> ranges,
                   const BeamTable& table, const Pose2& lidar_pose, const Vec2& point,
                   double half_width);
+/// CorridorFree over points already in the LiDAR frame (ReturnPoints of the same beams,
+/// in their order): the same answer, bit for bit, without the table look-ups.
+bool CorridorFree(std::span<const Vec2> points, const Pose2& lidar_pose, const Vec2& point,
+                  double half_width);
 
 /// The returns' points in the LiDAR frame (range * (cos, sin) of the beam), computed once
 /// per cycle for the reachability tests below, in the order of the input.
@@ -135,15 +139,17 @@ class ReturnRings {
              const BeamTable& table, const Vec2& origin);
   /// Every point within `radius` of the origin, and some a little beyond (whole rings).
   std::span<const Vec2> Within(double radius) const;
+  /// Every point in the order of Build's `returns`: ReturnPoints' output, bit for bit.
+  std::span<const Vec2> InInputOrder() const { return in_order_; }
   void Reserve(std::size_t n) {
     points_.reserve(n);
-    scratch_.reserve(n);
+    in_order_.reserve(n);
     ring_of_.reserve(n);
   }
 
  private:
-  std::vector<Vec2> points_;   // ring by ring
-  std::vector<Vec2> scratch_;  // input order
+  std::vector<Vec2> points_;    // ring by ring
+  std::vector<Vec2> in_order_;  // input order
   std::vector<int> ring_of_;
   int ring_end_[kRings] = {};  // points_[ring_end_[r - 1] .. ring_end_[r]) lie in ring r
 };
@@ -200,6 +206,16 @@ bool ReachableGapMiddle(const ReturnRings& rings, std::span<const double> ranges
                         const Pose2& robot_pose, const RobotGeometry& robot, double margin,
                         const TurnLimits& turns, const Segment& segment, Vec2* point);
 
+/// The returns in the robot frame, REP-103 (x forward from the axle centre): each
+/// LiDAR-frame point (ReturnPoints, ReturnRings::InInputOrder) through the LiDAR `mount`, in
+/// the order given. For the straight sweeps of braking and backing out (StraightClearance).
+void BodyPoints(std::span<const Vec2> lidar_points, const Pose2& mount,
+                std::vector<Vec2>* points);
+/// The same straight from the scan: every return (IsCollisionBeam with d_max = +inf), beam
+/// order; bit for bit the points of the overload above fed with that scan's ReturnPoints.
+void BodyPoints(const Scan& scan, const BeamTable& table, const Pose2& mount,
+                std::vector<Vec2>* points);
+
 struct Visibility {
   bool closer = false;         // (a) d(LiDAR, P_g) < min d_i over collision beams
   bool corridor_free = false;  // (b) CorridorFree to the goal
@@ -210,6 +226,9 @@ struct Visibility {
 /// the corridor starts at the sensor (docs/dep.md).
 Visibility CheckGoalVisible(std::span<const int> collision, std::span<const double> ranges,
                             const BeamTable& table, double min_collision_range,
+                            const Pose2& lidar_pose, const Vec2& goal, double half_width);
+/// The same with the corridor tested against LiDAR-frame points (CorridorFree's overload).
+Visibility CheckGoalVisible(std::span<const Vec2> points, double min_collision_range,
                             const Pose2& lidar_pose, const Vec2& goal, double half_width);
 
 // ---- Step 6, Eqs. (24)-(28) ------------------------------------------------------------
