@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "tests/dep/dep_scans.h"
@@ -487,6 +490,115 @@ TEST(DepReach, ReturnRingsKeepEveryPointWithinTheRadius) {
   EXPECT_EQ(rings.Within(1.2).size(), 3u);   // ring 5: d < 1.225: and 1.2
   EXPECT_EQ(rings.Within(10.0).size(), 4u);  // the last ring takes everything beyond 4 m
   EXPECT_NEAR(rings.Within(10.0)[3].y(), -5.0, 1e-12);  // farthest last: beam 270 = -90 deg
+}
+
+// ---- The fast paths against the plain ones, bit for bit (docs/performance.md) ----
+
+// Uniform in [0, 1) from the top 53 bits: our own transform, the same on every library.
+double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
+
+// A scan of `n` beams whose ranges mix no return, the sensor limits, NaN, +inf, negative and
+// ordinary values from 0 to 6 m, so every branch of the return test is taken.
+Scan RandomScan(std::mt19937_64& rng, int n) {
+  Scan s = dep_test::EmptyScan(n);
+  s.range_min = 0.15;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double special[] = {kNoReturn, 0.15, 2.0, kNaN, kInf, -kInf, -0.5, 0.1500000001};
+  for (double& d : s.ranges) {
+    const double u = Uniform(rng);
+    d = u < 0.2 ? special[static_cast<std::size_t>(Uniform(rng) * 8.0)] : 6.0 * Uniform(rng);
+  }
+  return s;
+}
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool SameBits(const Vec2& a, const Vec2& b) {
+  return SameBits(a.x(), b.x()) && SameBits(a.y(), b.y());
+}
+
+// DetectReturns writes into place without branches; the plain loop over IsCollisionBeam
+// is the reference: the same indices, the same smallest range, on scans of every kind.
+TEST(DepFastPaths, DetectReturnsAsThePlainLoop) {
+  std::mt19937_64 rng(17);
+  std::vector<int> collision{7, 8}, returns{9};  // stale content is replaced
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = trial == 0 ? 0 : 1 + static_cast<int>(Uniform(rng) * 720.0);
+    const Scan s = RandomScan(rng, n);
+    const double d_max = 0.1 + 3.0 * Uniform(rng);
+    std::vector<int> want_collision, want_returns;
+    double want_min = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      if (!dep::IsCollisionBeam(s, i, std::numeric_limits<double>::infinity())) continue;
+      want_returns.push_back(i);
+      if (dep::IsCollisionBeam(s, i, d_max)) {
+        want_collision.push_back(i);
+        want_min = std::min(want_min, s.ranges[static_cast<std::size_t>(i)]);
+      }
+    }
+    const double min_range = dep::DetectReturns(s, d_max, &collision, &returns);
+    EXPECT_TRUE(SameBits(min_range, want_min)) << trial;
+    EXPECT_EQ(returns, want_returns) << trial;
+    EXPECT_EQ(collision, want_collision) << trial;
+  }
+}
+
+// The rings keep ReturnPoints' points in input order, the body-frame returns built from
+// them equal those built from the scan, and the goal corridor over points answers as the
+// one over beam indices; all bit for bit, with stale content from the trial before.
+TEST(DepFastPaths, PointsFromTheRingsAsFromTheBeams) {
+  std::mt19937_64 rng(18);
+  dep::ReturnRings rings;
+  std::vector<Vec2> from_rings, from_scan, plain;
+  int blocked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 1 + static_cast<int>(Uniform(rng) * 720.0);
+    const Scan s = RandomScan(rng, n);
+    dep::BeamTable table;
+    table.Build(n);
+    std::vector<int> collision, returns;
+    dep::DetectReturns(s, 2.0, &collision, &returns);
+    const Vec2 origin(-0.35 + 0.1 * Uniform(rng), 0.1 * Uniform(rng));
+    rings.Build(returns, s.ranges, table, origin);
+    dep::ReturnPoints(returns, s.ranges, table, &plain);
+    ASSERT_EQ(rings.InInputOrder().size(), plain.size()) << trial;
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+      EXPECT_TRUE(SameBits(rings.InInputOrder()[k], plain[k])) << trial << " " << k;
+    }
+    const Pose2 mount{0.35 * Uniform(rng), 0.1 * Uniform(rng), 0.5 * Uniform(rng) - 0.25};
+    dep::BodyPoints(rings.InInputOrder(), mount, &from_rings);
+    dep::BodyPoints(s, table, mount, &from_scan);
+    ASSERT_EQ(from_rings.size(), from_scan.size()) << trial;
+    for (std::size_t k = 0; k < from_scan.size(); ++k) {
+      EXPECT_TRUE(SameBits(from_rings[k], from_scan[k])) << trial << " " << k;
+    }
+    const Pose2 lidar{4.0 * Uniform(rng) - 2.0, 4.0 * Uniform(rng) - 2.0, 6.0 * Uniform(rng) - 3.0};
+    for (int g = 0; g < 8; ++g) {
+      const Vec2 goal(8.0 * Uniform(rng) - 4.0, 8.0 * Uniform(rng) - 4.0);
+      const double half = 0.01 + 0.1 * Uniform(rng);  // narrow: dense random scans
+      const bool want = dep::CorridorFree(returns, s.ranges, table, lidar, goal, half);
+      EXPECT_EQ(dep::CorridorFree(rings.InInputOrder(), lidar, goal, half), want) << trial;
+      blocked += want ? 0 : 1;
+    }
+  }
+  // Both answers occur often (1600 corridors), so the comparison above tests something.
+  EXPECT_GT(blocked, 100);
+  EXPECT_LT(blocked, 1500);
+}
+
+// The memo compares the remembered angles bytewise: a -0.0 for the remembered 0.0 is not
+// byte-equal and takes the full check, which still finds the circle closed.
+TEST(DepFastPaths, FullCircleMemoThroughASignedZero) {
+  FullCircleMemo memo;
+  const Scan full = dep_test::EmptyScan(360);
+  Scan signed_zero = full;
+  signed_zero.angles[0] = -0.0;
+  Scan nan = full;
+  nan.angles[5] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(memo.IsFullCircle(full));
+  EXPECT_TRUE(memo.IsFullCircle(signed_zero));
+  EXPECT_FALSE(memo.IsFullCircle(nan));
+  EXPECT_TRUE(memo.IsFullCircle(full));
 }
 
 }  // namespace
