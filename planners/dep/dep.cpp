@@ -605,8 +605,19 @@ PlannerOutput DepPlanner::PlanCycle(const PlannerInput& in) {
   const double d_int = DepLateralOffset(config_, robot);
 
   // Step 1, Eq. (14). No obstacle within d_max: straight to the goal (Sec. 3.1).
-  // Every return too (for line of sight and reachability), in the same pass.
-  const double min_range = dep::DetectReturns(scan, config_.d_max, &collision_, &returns_);
+  // Every return too (for line of sight and reachability), in the same pass, and with
+  // either test on their points in rings (braking reuses them on the way to the goal too).
+  const bool reach = config_.reach_margin >= 0.0;
+  const bool sight = config_.goal_line_of_sight;
+  double min_range;
+  if (reach || sight) {
+    min_range = rings_.DetectAndBuild(scan, config_.d_max, table_,
+                                      ToLocal(lidar, in.pose.position()), &collision_,
+                                      &returns_);
+    rings_fresh_ = true;
+  } else {
+    min_range = dep::DetectReturns(scan, config_.d_max, &collision_, &returns_);
+  }
   if (collision_.empty()) {
     obstacles_.clear();
     segments_.clear();
@@ -620,11 +631,11 @@ PlannerOutput DepPlanner::PlanCycle(const PlannerInput& in) {
   // cycles above, which score no evasion point.
   near_trail_.clear();
   if (config_.visit_weight > 0.0) {
-    const double reach = std::max(1.0, config_.reach_max_scale) * (config_.d_max + d_int) +
-                         robot.lidar_mount.position().norm() + config_.visit_radius;
+    const double within = std::max(1.0, config_.reach_max_scale) * (config_.d_max + d_int) +
+                          robot.lidar_mount.position().norm() + config_.visit_radius;
     for (const TrailPoint& q : trail_) {
       if (path_length_ - q.path_length >= config_.visit_radius &&
-          (q.position - in.pose.position()).squaredNorm() <= reach * reach) {
+          (q.position - in.pose.position()).squaredNorm() <= within * within) {
         near_trail_.push_back(q);
       }
     }
@@ -634,12 +645,6 @@ PlannerOutput DepPlanner::PlanCycle(const PlannerInput& in) {
   dep::ClusterObstacles(collision_, n, dep::DeltaMaxBeams(config_.delta_max, n), &obstacles_);
 
   // Step 5 before 4 only so the goal is the first candidate and wins ties.
-  const bool reach = config_.reach_margin >= 0.0;
-  const bool sight = config_.goal_line_of_sight;
-  if (reach || sight) {
-    rings_.Build(returns_, scan.ranges, table_, ToLocal(lidar, in.pose.position()));
-    rings_fresh_ = true;
-  }
   // The rings hold every return's point already (built above whenever `sight`).
   const dep::Visibility vis =
       sight ? dep::CheckGoalVisible(rings_.InInputOrder(), min_range, lidar, goal, d_int)

@@ -247,6 +247,62 @@ void ReturnRings::Build(std::span<const int> returns, std::span<const double> ra
   }
   in_order_.resize(kept);
   ring_of_.resize(kept);
+  Sort(count);
+}
+
+double ReturnRings::DetectAndBuild(const Scan& scan, double d_max, const BeamTable& table,
+                                   const Vec2& origin, std::vector<int>* collision,
+                                   std::vector<int>* returns) {
+  const std::size_t n = scan.ranges.size();
+  if (table.beam_count < 0 || static_cast<std::size_t>(table.beam_count) != n) {
+    const double min_range = DetectReturns(scan, d_max, collision, returns);
+    Build(*returns, scan.ranges, table, origin);
+    return min_range;
+  }
+  // DetectReturns' branch-free loop; every beam's point and ring are computed and kept only
+  // for a return (no return: overwritten by the next beam).
+  collision->resize(n);
+  returns->resize(n);
+  in_order_.resize(n);
+  ring_of_.resize(n);
+  int* const c = collision->data();
+  int* const rt = returns->data();
+  Vec2* const pts = in_order_.data();
+  int* const ring_of = ring_of_.data();
+  const double* const ranges = scan.ranges.data();
+  const double* const cosines = table.cos.data();
+  const double* const sines = table.sin.data();
+  const double range_min = scan.range_min;
+  const double inf = std::numeric_limits<double>::infinity();
+  int count[kRings] = {};
+  double min_range = inf;
+  std::size_t nc = 0;
+  std::size_t nr = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = ranges[i];
+    const bool is_return = d != kNoReturn && d > range_min && d <= inf;
+    const bool is_collision = is_return && d <= d_max;
+    const Vec2 p(d * cosines[i], d * sines[i]);
+    const double q = (p - origin).squaredNorm() * (1.0 / kRingArea);  // NaN: the last ring
+    const int r = q < static_cast<double>(kRings - 1) ? static_cast<int>(q) : kRings - 1;
+    rt[nr] = static_cast<int>(i);
+    pts[nr] = p;
+    ring_of[nr] = r;
+    count[r] += is_return ? 1 : 0;
+    nr += is_return ? 1 : 0;
+    c[nc] = static_cast<int>(i);
+    nc += is_collision ? 1 : 0;
+    min_range = is_collision && d < min_range ? d : min_range;  // std::min's choice
+  }
+  collision->resize(nc);
+  returns->resize(nr);
+  in_order_.resize(nr);
+  ring_of_.resize(nr);
+  Sort(count);
+  return min_range;
+}
+
+void ReturnRings::Sort(const int (&count)[kRings]) {
   int start[kRings];
   int sum = 0;
   for (int r = 0; r < kRings; ++r) {
@@ -254,8 +310,8 @@ void ReturnRings::Build(std::span<const int> returns, std::span<const double> ra
     sum += count[r];
     ring_end_[r] = sum;
   }
-  points_.resize(kept);
-  for (std::size_t k = 0; k < kept; ++k) {
+  points_.resize(in_order_.size());
+  for (std::size_t k = 0; k < in_order_.size(); ++k) {
     points_[static_cast<std::size_t>(start[ring_of_[k]]++)] = in_order_[k];
   }
 }

@@ -137,6 +137,12 @@ class ReturnRings {
   static constexpr int kRings = 64;          // out to 4 m; the last ring takes all beyond
   void Build(std::span<const int> returns, std::span<const double> ranges,
              const BeamTable& table, const Vec2& origin);
+  /// DetectReturns (into `collision` and `returns`, its value returned) and Build over those
+  /// returns in one pass over the scan: the same vectors, rings and bits as the two calls.
+  /// `table` is built for the scan's beam count (else it makes the two calls).
+  double DetectAndBuild(const Scan& scan, double d_max, const BeamTable& table,
+                        const Vec2& origin, std::vector<int>* collision,
+                        std::vector<int>* returns);
   /// Every point within `radius` of the origin, and some a little beyond (whole rings).
   std::span<const Vec2> Within(double radius) const;
   /// Every point in the order of Build's `returns`: ReturnPoints' output, bit for bit.
@@ -152,6 +158,8 @@ class ReturnRings {
   std::vector<Vec2> in_order_;  // input order
   std::vector<int> ring_of_;
   int ring_end_[kRings] = {};  // points_[ring_end_[r - 1] .. ring_end_[r]) lie in ring r
+  // points_ from in_order_, ring_of_ and the points per ring.
+  void Sort(const int (&count)[kRings]);
 };
 
 /// PathClear (below) over points already in the LiDAR frame (ReturnPoints).

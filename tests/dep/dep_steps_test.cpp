@@ -543,12 +543,13 @@ TEST(DepFastPaths, DetectReturnsAsThePlainLoop) {
   }
 }
 
-// The rings keep ReturnPoints' points in input order, the body-frame returns built from
+// The rings keep ReturnPoints' points in input order (built in two calls or in one pass over
+// the scan), the body-frame returns built from
 // them equal those built from the scan, and the goal corridor over points answers as the
 // one over beam indices; all bit for bit, with stale content from the trial before.
 TEST(DepFastPaths, PointsFromTheRingsAsFromTheBeams) {
   std::mt19937_64 rng(18);
-  dep::ReturnRings rings;
+  dep::ReturnRings rings, fused;
   std::vector<Vec2> from_rings, from_scan, plain;
   int blocked = 0;
   for (int trial = 0; trial < 200; ++trial) {
@@ -560,6 +561,23 @@ TEST(DepFastPaths, PointsFromTheRingsAsFromTheBeams) {
     dep::DetectReturns(s, 2.0, &collision, &returns);
     const Vec2 origin(-0.35 + 0.1 * Uniform(rng), 0.1 * Uniform(rng));
     rings.Build(returns, s.ranges, table, origin);
+    // The one-pass DetectAndBuild: the same vectors, rings and bits as the two calls.
+    std::vector<int> one_collision{3}, one_returns;
+    const double one_min =
+        fused.DetectAndBuild(s, 2.0, table, origin, &one_collision, &one_returns);
+    std::vector<int> unused_collision, unused_returns;
+    EXPECT_TRUE(SameBits(one_min, dep::DetectReturns(s, 2.0, &unused_collision, &unused_returns)));
+    EXPECT_EQ(one_collision, collision) << trial;
+    EXPECT_EQ(one_returns, returns) << trial;
+    for (const double radius : {0.0, 0.4, 1.0, 2.5, 100.0}) {
+      const auto a = rings.Within(radius), b = fused.Within(radius);
+      ASSERT_EQ(a.size(), b.size()) << trial << " " << radius;
+      for (std::size_t k = 0; k < a.size(); ++k) EXPECT_TRUE(SameBits(a[k], b[k])) << trial;
+    }
+    ASSERT_EQ(fused.InInputOrder().size(), rings.InInputOrder().size()) << trial;
+    for (std::size_t k = 0; k < fused.InInputOrder().size(); ++k) {
+      EXPECT_TRUE(SameBits(fused.InInputOrder()[k], rings.InInputOrder()[k])) << trial;
+    }
     dep::ReturnPoints(returns, s.ranges, table, &plain);
     ASSERT_EQ(rings.InInputOrder().size(), plain.size()) << trial;
     for (std::size_t k = 0; k < plain.size(); ++k) {
