@@ -114,18 +114,24 @@ TEST(DwaPlanner, WallAheadIsNotDrivenInto) {
   EXPECT_GT(p->diagnostics().polylines[1].line_count(), 0u);  // inadmissible arcs published
 }
 
-// Boxed in: walls touching the padded footprint all round. Nothing moving is admissible
-// except standing still; when the window does not hold (0, 0) the planner brakes.
-TEST(DwaPlanner, BrakesWhenNothingIsAdmissible) {
-  auto p = Dwa();
+// Returns 1 cm outside the bare body on every side (inside the 5 cm padding), the estimate
+// at 0.225 m/s forward, t = 1 s: the boxed-in call of the tests below.
+Call BoxedIn() {
   Call c;
-  // Returns 1 cm outside the bare body on every side (inside the 5 cm padding).
   testing::CastWall(&c.scan, Vec2(0.31, -1.0), Vec2(0.31, 1.0));    // front at 0.66 from axle
   testing::CastWall(&c.scan, Vec2(-0.51, -1.0), Vec2(-0.51, 1.0));  // rear at -0.16
   testing::CastWall(&c.scan, Vec2(-1.0, 0.41), Vec2(1.0, 0.41));
   testing::CastWall(&c.scan, Vec2(-1.0, -0.41), Vec2(1.0, -0.41));
   c.velocity = {0.225, 0.0};
   c.time_s = 1.0;
+  return c;
+}
+
+// Boxed in: walls touching the padded footprint all round. Nothing moving is admissible
+// except standing still; when the window does not hold (0, 0) the planner brakes.
+TEST(DwaPlanner, BrakesWhenNothingIsAdmissible) {
+  auto p = Dwa();
+  Call c = BoxedIn();
   p->Plan(c.Input());
   c.time_s += 1.0 / 5.5;
   const PlannerOutput out = c.Run(*p);
@@ -145,13 +151,7 @@ TEST(DwaPlanner, WindowCentreOnTheCommandBrakesFromIt) {
     config.window_centre = centre;
     config.window_period_min = 0.0;  // T = the time since the last plan, as this test computes
     auto p = MakeDwaPlanner(config);
-    Call c;
-    testing::CastWall(&c.scan, Vec2(0.31, -1.0), Vec2(0.31, 1.0));
-    testing::CastWall(&c.scan, Vec2(-0.51, -1.0), Vec2(-0.51, 1.0));
-    testing::CastWall(&c.scan, Vec2(-1.0, 0.41), Vec2(1.0, 0.41));
-    testing::CastWall(&c.scan, Vec2(-1.0, -0.41), Vec2(1.0, -0.41));
-    c.velocity = {0.225, 0.0};
-    c.time_s = 1.0;
+    Call c = BoxedIn();
     // First plan: T = the 0.02 s control period, 1.2 m/s^2 * 0.02 s = 0.024 m/s off.
     const PlannerOutput first = c.Run(*p);
     EXPECT_EQ(p->diagnostics().mode, "brake");
@@ -185,13 +185,7 @@ TEST(DwaPlanner, WindowPeriodMinWidensTheWindow) {
   DwaConfig config;
   config.window_period_min = 0.1;
   auto p = MakeDwaPlanner(config);
-  Call c;
-  testing::CastWall(&c.scan, Vec2(0.31, -1.0), Vec2(0.31, 1.0));
-  testing::CastWall(&c.scan, Vec2(-0.51, -1.0), Vec2(-0.51, 1.0));
-  testing::CastWall(&c.scan, Vec2(-1.0, 0.41), Vec2(1.0, 0.41));
-  testing::CastWall(&c.scan, Vec2(-1.0, -0.41), Vec2(1.0, -0.41));
-  c.velocity = {0.225, 0.0};
-  c.time_s = 1.0;
+  Call c = BoxedIn();
   const PlannerOutput first = c.Run(*p);
   EXPECT_NEAR(p->diagnostics().Scalar("window_s"), 0.02, 1e-12);
   EXPECT_NEAR(first.v_mps, 0.201, 1e-9);
