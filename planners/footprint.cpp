@@ -14,7 +14,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Smallest turn >= 0 from body angle `from` to reach `to`, moving by `sign` (+1: the point's
 // body angle grows, i.e. the body turns clockwise).
 double Travel(double from, double to, double sign) {
-  double t = std::fmod(sign * (to - from), kTwoPi);
+  const double d = sign * (to - from);
+  // fmod returns d itself when |d| < 2 pi (exactly, as the standard says), which holds for
+  // every finite call here (both angles lie in [-pi, pi]); the call is skipped then.
+  const double t = std::abs(d) < kTwoPi ? d : std::fmod(d, kTwoPi);
   return t < 0.0 ? t + kTwoPi : t;
 }
 
@@ -36,16 +39,25 @@ double TurnReach(const RobotGeometry& robot, double margin) {
   return std::hypot(std::max(robot.front, robot.rear) + margin, robot.half_width() + margin);
 }
 
+TurnBody::TurnBody(const RobotGeometry& robot, double margin)
+    : front(robot.front + margin),
+      rear(robot.rear + margin),
+      half(robot.half_width() + margin),
+      reach2(TurnReach(robot, margin) * TurnReach(robot, margin)) {}
+
 bool AddTurnPoint(const Vec2& point, const RobotGeometry& robot, double margin,
                   TurnLimits* limits) {
-  const double front = robot.front + margin;
-  const double rear = robot.rear + margin;
-  const double half = robot.half_width() + margin;
+  return AddTurnPoint(point, TurnBody(robot, margin), limits);
+}
+
+bool AddTurnPoint(const Vec2& point, const TurnBody& body, TurnLimits* limits) {
+  const double front = body.front;
+  const double rear = body.rear;
+  const double half = body.half;
   const double px = point.x();
   const double py = point.y();
   const double rho2 = px * px + py * py;
-  const double reach = TurnReach(robot, margin);
-  if (rho2 >= reach * reach) return true;  // out of the swept disc: most points stop here
+  if (rho2 >= body.reach2) return true;  // out of the swept disc: most points stop here
   if (px > -rear && px < front && std::abs(py) < half) {
     limits->ccw = limits->cw = -1.0;
     return false;
@@ -77,8 +89,9 @@ bool AddTurnPoint(const Vec2& point, const RobotGeometry& robot, double margin,
 TurnLimits BodyTurnLimits(std::span<const Vec2> points, const RobotGeometry& robot,
                           double margin) {
   TurnLimits limits{kInf, kInf};
+  const TurnBody body(robot, margin);
   for (const Vec2& p : points) {
-    if (!AddTurnPoint(p, robot, margin, &limits)) return limits;
+    if (!AddTurnPoint(p, body, &limits)) return limits;
   }
   return limits;
 }

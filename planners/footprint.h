@@ -37,9 +37,19 @@ double TurnReach(const RobotGeometry& robot, double margin);
 TurnLimits BodyTurnLimits(std::span<const Vec2> points, const RobotGeometry& robot,
                           double margin);
 
+/// The body inflated by a margin, as AddTurnPoint needs it: taken once for many points.
+struct TurnBody {
+  TurnBody(const RobotGeometry& robot, double margin);
+  double front;   // robot.front + margin, metres
+  double rear;    // robot.rear + margin, metres
+  double half;    // robot.half_width() + margin, metres
+  double reach2;  // TurnReach(robot, margin) squared, m^2
+};
+
 /// Narrows `limits` (start it at {inf, inf}) by one point in the robot frame; false (and
 /// `limits` set to {-1, -1}) when the point is strictly inside the inflated body. What
 /// BodyTurnLimits does per point, for callers that transform points on the fly.
+bool AddTurnPoint(const Vec2& point, const TurnBody& body, TurnLimits* limits);
 bool AddTurnPoint(const Vec2& point, const RobotGeometry& robot, double margin,
                   TurnLimits* limits);
 

@@ -353,7 +353,7 @@ TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_po
                              const Pose2& robot_pose, const RobotGeometry& robot, double margin) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   TurnLimits limits{kInf, kInf};
-  const double reach2 = TurnReach(robot, margin) * TurnReach(robot, margin);
+  const TurnBody body(robot, margin);
   const double cl = std::cos(lidar_pose.theta);
   const double sl = std::sin(lidar_pose.theta);
   const double ct = std::cos(robot_pose.theta);
@@ -363,8 +363,8 @@ TurnLimits ComputeTurnLimits(std::span<const Vec2> points, const Pose2& lidar_po
     const double ry = lidar_pose.y + (sl * p.x() + cl * p.y()) - robot_pose.y;
     // The return in the body frame at the start heading.
     const Vec2 q(ct * rx + st * ry, -st * rx + ct * ry);
-    if (q.squaredNorm() >= reach2) continue;  // out of the swept disc: most returns stop here
-    if (!AddTurnPoint(q, robot, margin, &limits)) return limits;
+    if (q.squaredNorm() >= body.reach2) continue;  // out of the swept disc: most returns stop here
+    if (!AddTurnPoint(q, body, &limits)) return limits;
   }
   return limits;
 }

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <numbers>
 #include <vector>
 
@@ -95,6 +98,71 @@ TEST(Footprint, TurnLimitsAheadOfTheFrontCorner) {
   const TurnLimits limits = BodyTurnLimits(p, robot, 0.0);
   EXPECT_NEAR(limits.ccw, std::acos(0.65 / 0.7), kTol);
   EXPECT_NEAR(limits.cw, std::acos(0.65 / 0.7), kTol);
+}
+
+// The turn limits as first written: fmod in every travel and the reach per point. The fast
+// path (fmod skipped below 2 pi, the body taken once) must give the same bits.
+TurnLimits PlainTurnLimits(const std::vector<Vec2>& points, const RobotGeometry& robot,
+                           double margin) {
+  const auto travel = [](double from, double to, double sign) {
+    const double t = std::fmod(sign * (to - from), 2.0 * kPi);
+    return t < 0.0 ? t + 2.0 * kPi : t;
+  };
+  TurnLimits limits{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  const double front = robot.front + margin, rear = robot.rear + margin;
+  const double half = robot.half_width() + margin;
+  for (const Vec2& p : points) {
+    const double rho2 = p.x() * p.x() + p.y() * p.y();
+    const double reach = TurnReach(robot, margin);
+    if (rho2 >= reach * reach) continue;
+    if (p.x() > -rear && p.x() < front && std::abs(p.y()) < half) return {-1.0, -1.0};
+    const double rho = std::sqrt(rho2);
+    const double a = half >= rho ? kPi / 2.0 : std::asin(half / rho);
+    const double b = front >= rho ? 0.0 : std::acos(front / rho);
+    const double c = rear >= rho ? kPi : std::acos(-rear / rho);
+    const double spans[2][2] = {{b, std::min(a, c)}, {std::max(kPi - a, b), c}};
+    const double phi = std::atan2(p.y(), p.x());
+    for (const auto& span : spans) {
+      if (!(span[0] < span[1])) continue;
+      for (const double mirror : {+1.0, -1.0}) {
+        const double lo = mirror > 0.0 ? span[0] : -span[1];
+        const double hi = mirror > 0.0 ? span[1] : -span[0];
+        limits.ccw = std::min(limits.ccw, travel(phi, hi, -1.0));
+        limits.cw = std::min(limits.cw, travel(phi, lo, +1.0));
+      }
+    }
+  }
+  return limits;
+}
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(Footprint, TurnLimitsFastPathHasThePlainBits) {
+  std::mt19937_64 rng(23);
+  const auto uniform = [&](double lo, double hi) {
+    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1p-53);
+  };
+  RobotGeometry robot;  // the paper robot
+  for (int round = 0; round < 400; ++round) {
+    const double margin = round % 4 == 0 ? 0.0 : uniform(0.0, 0.2);
+    std::vector<Vec2> points;
+    for (int k = 0; k < 12; ++k) {
+      // Around the swept disc, a few on the axes and corners' angles exactly.
+      const double r = uniform(0.45, 1.0);
+      const double t = k % 6 == 0 ? (k / 6) * kPi : uniform(-kPi, kPi);
+      points.emplace_back(r * std::cos(t), r * std::sin(t));
+    }
+    const TurnLimits fast = BodyTurnLimits(points, robot, margin);
+    const TurnLimits plain = PlainTurnLimits(points, robot, margin);
+    EXPECT_TRUE(SameBits(fast.ccw, plain.ccw)) << round << ": " << fast.ccw << " " << plain.ccw;
+    EXPECT_TRUE(SameBits(fast.cw, plain.cw)) << round << ": " << fast.cw << " " << plain.cw;
+    TurnLimits one{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    for (const Vec2& p : points) {
+      if (!AddTurnPoint(p, TurnBody(robot, margin), &one)) break;
+    }
+    EXPECT_TRUE(SameBits(one.ccw, plain.ccw)) << round;
+    EXPECT_TRUE(SameBits(one.cw, plain.cw)) << round;
+  }
 }
 
 }  // namespace
