@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planners/planner.h"
+#include "planners/guide/guide_config.h"
 #include "planners/recovery/recovery_config.h"
 #include "sim/simulation.h"
 
@@ -103,6 +104,9 @@ struct RunRecord {
   /// The recovery layer's mode and what it did (docs/recovery.md).
   planners::recovery::RecoveryMode recovery_mode = planners::recovery::RecoveryMode::kNone;
   planners::recovery::RecoveryCounts recovery;
+  /// The global guide's mode and what it did (docs/guide.md).
+  planners::guide::GuideMode guide_mode = planners::guide::GuideMode::kNone;
+  planners::guide::GuideCounts guide;
   /// FNV-1a over the bit patterns of every logged sample's true and odometry pose (and the
   /// movers' positions, when there are movers) and the final simulation state hash: same
   /// scenario + seed + binary = same value.

@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "planners/controller.h"
+#include "planners/guide/guide.h"
 #include "planners/recovery/recovery.h"
 #include "planners/registry.h"
 #include "sim/simulation.h"
@@ -176,16 +177,20 @@ std::string CollisionMessage(const Simulation& sim, const Scenario& scenario) {
 
 // ---- sense and plan ----------------------------------------------------------------------
 
-// On every completed revolution: the planner sees the scan with the odometry pose of now.
+// On every completed revolution: the planner sees the scan with the odometry pose of now, and
+// as its goal the global guide's carrot (docs/guide.md; the real goal with guide.mode none).
 // Then the recovery layer (docs/recovery.md) may take over from the planner for a while.
-void SenseAndPlan(Simulation& sim, planners::Planner& planner,
+void SenseAndPlan(Simulation& sim, planners::Planner& planner, planners::guide::Guide& guide,
                   planners::recovery::Recovery& recovery, const EpisodeSetup& setup,
                   const Scenario& scenario, const RunOptions& options, EpisodeState& st,
                   RunRecord& rec) {
   if (!sim.scan_ready()) return;
   const planners::Scan& scan = sim.TakeScan();
   const Pose2 odom = sim.odometry_pose();
-  const planners::PlannerInput input{scan,      odom,        setup.goal,   scenario.robot.geometry,
+  const Pose2 goal = guide.Step(planners::PlannerInput{scan, odom, setup.goal,
+                                                       scenario.robot.geometry, sim.time(),
+                                                       st.velocity, setup.limits});
+  const planners::PlannerInput input{scan,      odom,        goal,         scenario.robot.geometry,
                                      sim.time(), st.velocity, setup.limits};
   const auto w0 = Clock::now();
   const double c0 = ThreadCpuMicros();
@@ -394,6 +399,7 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   rec.seed = seed;
   rec.danger_distance_m = options.danger_distance;
   rec.recovery_mode = scenario.recovery.mode;
+  rec.guide_mode = scenario.guide.mode;
 
   std::string error;
   const auto config = ResolvePlannerConfig(scenario, planner_name, overrides, &error);
@@ -405,6 +411,7 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   const std::unique_ptr<planners::Planner> planner = config->CreatePlanner();
   planner->Reset();
   planners::recovery::Recovery recovery(scenario.recovery);
+  planners::guide::Guide guide(scenario.guide);
 
   std::unique_ptr<Simulation> sim_owner;
   try {
@@ -432,7 +439,7 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   st.anchor = sim.true_pose().position();
   Record(sim, options, /*last=*/false, st, rec);
   for (st.step = 0; !st.done; ++st.step) {
-    SenseAndPlan(sim, *planner, recovery, setup, scenario, options, st, rec);
+    SenseAndPlan(sim, *planner, guide, recovery, setup, scenario, options, st, rec);
     if (st.done) break;
     Control(sim, controller, setup, scenario, st, rec);
     if (st.done) break;
@@ -442,6 +449,7 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
   }
   FinishRecord(sim, setup, options, st, rec);
   rec.recovery = recovery.counts();
+  rec.guide = guide.counts();
   return rec;
 }
 

@@ -13,6 +13,7 @@
 #include "planners/config.h"
 #include "planners/geometry.h"
 #include "planners/pd_controller.h"
+#include "planners/guide/guide_config.h"
 #include "planners/recovery/recovery_config.h"
 #include "planners/robot_geometry.h"
 #include "sim/moving_obstacles.h"
@@ -182,6 +183,8 @@ struct Scenario {
   RunLimits limits;
   /// The recovery layer shared by every planner (docs/recovery.md); mode none switches it off.
   planners::recovery::RecoveryConfig recovery;
+  /// The global guide shared by every planner (docs/guide.md); mode none switches it off.
+  planners::guide::GuideConfig guide;
   /// Default planner for `depbench run` without --planner.
   std::string planner = "dep";
   /// Parameter overrides per planner name (e.g. {"dep": {"w_angle": 0.5}}), typed as written

@@ -234,6 +234,8 @@ class Loader {
       }
     } else if (auto* rm = std::get_if<planners::recovery::RecoveryMode*>(&r)) {
       if (!IsPlain(v) || !planners::recovery::ParseRecoveryMode(v.Scalar(), *rm)) bad(Describe(v));
+    } else if (auto* gm = std::get_if<planners::guide::GuideMode*>(&r)) {
+      if (!IsPlain(v) || !planners::guide::ParseGuideMode(v.Scalar(), *gm)) bad(Describe(v));
     } else if (auto* str = std::get_if<std::string*>(&r)) {
       if (!v.IsScalar()) bad(Describe(v));
       **str = v.Scalar();

@@ -559,6 +559,7 @@ bool RunSuite(const Suite& suite, const SuiteRunOptions& options, SuiteProgress*
             ro.record_diagnostics =
                 keep == KeepRuns::kAll || (keep != KeepRuns::kNone && job.trial == 0);
             if (planner.recovery) inst.scenario.recovery.mode = *planner.recovery;
+            if (planner.guide) inst.scenario.guide.mode = *planner.guide;
             const sim::RunRecord rec =
                 sim::RunEpisode(inst.scenario, planner.planner, planner.params, inst.seed, ro);
             const report::RunMetrics metrics = report::ComputeRunMetrics(inst.scenario, rec, &cache, &difficulties);
@@ -672,6 +673,7 @@ std::string SuiteFingerprint(const Suite& suite, const std::string& binary) {
     }
     json entry = {{"label", p.label}, {"planner", p.planner}, {"params", params}};
     if (p.recovery) entry["recovery"] = planners::recovery::ToString(*p.recovery);
+    if (p.guide) entry["guide"] = planners::guide::ToString(*p.guide);
     if (p.robot >= 0) entry["robot"] = suite.robots[static_cast<std::size_t>(p.robot)].name;
     s["planners"].push_back(entry);
   }

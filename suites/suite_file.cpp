@@ -215,7 +215,7 @@ struct Reader {
     if (n.IsScalar()) {
       if (!yaml::GetString(source, n, key, &p->planner, error)) return false;
     } else {
-      if (!yaml::CheckMap(source, n, key, {"label", "planner", "params", "recovery"}, error)) {
+      if (!yaml::CheckMap(source, n, key, {"label", "planner", "params", "recovery", "guide"}, error)) {
         return false;
       }
       if (!n["planner"]) return Fail(error, Err(n, key + ".planner", "missing (e.g. planner: dep)"));
@@ -242,6 +242,16 @@ struct Reader {
                                  "must be none, turn or backup, got '" + mode + "'"));
         }
         p->recovery = m;
+      }
+      if (n["guide"]) {
+        std::string mode;
+        planners::guide::GuideMode m{};
+        if (!yaml::GetString(source, n["guide"], key + ".guide", &mode, error)) return false;
+        if (!planners::guide::ParseGuideMode(mode, &m)) {
+          return Fail(error, Err(n["guide"], key + ".guide",
+                                 "must be none or grid, got '" + mode + "'"));
+        }
+        p->guide = m;
       }
     }
     if (p->label.empty()) p->label = p->planner;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "planners/config.h"
+#include "planners/guide/guide_config.h"
 #include "planners/recovery/recovery_config.h"
 #include "sim/scenario.h"
 
@@ -68,6 +69,9 @@ struct SuitePlanner {
   /// `recovery: none | turn | backup`: the recovery layer's mode for this label's runs
   /// (docs/recovery.md), overriding the scenario's recovery.mode; absent: the scenario's.
   std::optional<planners::recovery::RecoveryMode> recovery;
+  /// `guide: none | grid`: the global guide's mode for this label's runs (docs/guide.md),
+  /// overriding the scenario's guide.mode; absent: the scenario's.
+  std::optional<planners::guide::GuideMode> guide;
   /// Index into Suite::robots of the robot this label drives; -1: each scenario's own robot.
   int robot = -1;
 };

@@ -221,6 +221,37 @@ const std::vector<Field> kFields = {
      "Attempts closer than this count as one place. 1 m, a little more than the body."},
     {"recovery.max_duration", DB_REF(recovery.max_duration), DB_IN(0.5, 3600.0), "s",
      "Longest single attempt. 15 s: 0.5 m at 0.1 m/s plus a full turn."},
+
+    {"guide.mode", DB_REF(guide.mode), DB_ANY, "",
+     "The global guide every planner shares (docs/guide.md): none (the planner steers to the "
+     "goal, as in the paper), grid (it steers to a carrot on a path planned over an occupancy "
+     "grid of the scans, as a local planner under move_base follows a global plan). none by "
+     "default: the paper's planners have none; suites switch it on per label."},
+    {"guide.cell_size", DB_REF(guide.cell_size), DB_IN(0.02, 1.0), "m",
+     "Grid cell edge. 0.1 m: a tenth of the barn worlds' narrowest passage, an eighth of the "
+     "body width."},
+    {"guide.inflation_margin", DB_REF(guide.inflation_margin), DB_IN(0.0, 2.0), "m",
+     "Added to the robot's half width for the inflation radius (cells closer to a marked cell "
+     "are no place for the axle). 0.05 m: one range sigma and half a cell; 0.45 m in all for "
+     "the 0.8 m body."},
+    {"guide.cost_distance", DB_REF(guide.cost_distance), DB_IN(0.0, 5.0), "m",
+     "Beyond the inflation, cells this close cost up to 4x to cross, so the path keeps to the "
+     "middle of a passage. 0.5 m, about the body's half width; 0: no extra cost."},
+    {"guide.lookahead", DB_REF(guide.lookahead), DB_IN(0.1, 20.0), "m",
+     "How far along the path ahead of the robot the carrot sits. 1.5 m: beyond the body's "
+     "front and a passage width ahead, under the planners' own look-ahead."},
+    {"guide.replan_period", DB_REF(guide.replan_period), DB_IN(0.0, 60.0), "s",
+     "Seconds between replans (the carrot slides along the last path between them). 1 s: the "
+     "robot moves a cell or two; 0 replans every scan."},
+    {"guide.window_margin", DB_REF(guide.window_margin), DB_IN(0.0, 100.0), "m",
+     "The grid covers the start-goal box grown by this much on every side; cells beyond are "
+     "not searched, which bounds a replan. 5 m: room for a detour round a wall."},
+    {"guide.mark_range", DB_REF(guide.mark_range), DB_IN(0.1, 100.0), "m",
+     "Returns farther from the LiDAR are not marked, and free beams clear only up to it. 6 m: "
+     "range noise and a 1 deg heading error stay under a cell there."},
+    {"guide.clear_beams", DB_REF(guide.clear_beams), DB_ANY, "",
+     "true: cells a beam passes through lose a hit (hit +2, pass -1, occupied at 2, at most 6), "
+     "so moving obstacles leave no wall; false: marks stay for the run."},
 };
 
 #undef DB_REF
@@ -306,6 +337,7 @@ std::string AllowedText(const Field& f) {
   if (std::holds_alternative<DriveModel*>(r)) return "traction or ideal";
   if (std::holds_alternative<LidarCaster*>(r)) return "grid or box2d";
   if (std::holds_alternative<planners::recovery::RecoveryMode*>(r)) return "none, turn or backup";
+  if (std::holds_alternative<planners::guide::GuideMode*>(r)) return "none or grid";
   if (std::holds_alternative<std::string*>(r)) return "a string";
   if (std::holds_alternative<std::uint64_t*>(r)) return "an integer in [0, 2^64 - 1]";
   const std::string interval = Interval(f, IsInteger(r));
@@ -351,6 +383,9 @@ std::string ValueText(const Field& f, const Scenario& s) {
   }
   if (const auto* rm = std::get_if<planners::recovery::RecoveryMode*>(&r)) {
     return planners::recovery::ToString(**rm);
+  }
+  if (const auto* gm = std::get_if<planners::guide::GuideMode*>(&r)) {
+    return planners::guide::ToString(**gm);
   }
   return *std::get<std::string*>(r);
 }

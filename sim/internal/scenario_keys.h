@@ -59,7 +59,7 @@ bool CheckBodyAndShapes(const Scenario& s, std::string* error);
 /// Where a key's value lives in a Scenario.
 using FieldRef = std::variant<double*, int*, std::uint64_t*, bool*, std::string*, DriveModel*,
                               LidarCaster*, std::optional<double>*,
-                              planners::recovery::RecoveryMode*>;
+                              planners::recovery::RecoveryMode*, planners::guide::GuideMode*>;
 
 struct Field {
   const char* path;               // "lidar.beams", as in the file
