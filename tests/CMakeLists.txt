@@ -1,7 +1,7 @@
 # One GoogleTest program per folder: tests/<group>/*_test.cpp -> bin/test_<group>.
 include(GoogleTest)
 # Test folders of planners/ code (one per planner, plus the platform's own).
-set(DEPBENCH_PLANNER_TEST_GROUPS planners dep vph dwa vfh_plus ftg recovery)
+set(DEPBENCH_PLANNER_TEST_GROUPS planners dep vph dwa vfh_plus ftg recovery guide)
 file(GLOB _groups LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(group IN LISTS _groups)
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${group} AND NOT group STREQUAL "data" AND NOT group STREQUAL "fuzz")

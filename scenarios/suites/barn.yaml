@@ -57,6 +57,11 @@ planners:
   - vfh_plus
   - ftg
   - direct
+  # The global guide (docs/guide.md): the same planners steering to a carrot on a path
+  # planned over an occupancy grid of their scans, as move_base's DWA follows a global plan.
+  - {label: dep_guided, planner: dep, guide: grid}
+  - {label: vph_guided, planner: vph, guide: grid}
+  - {label: dwa_guided, planner: dwa, guide: grid}
 vary:
   sensor_noise: true
   odometry_noise: true

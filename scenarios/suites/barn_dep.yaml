@@ -72,9 +72,12 @@ planners:
   - {label: dep_no_stop_turn, planner: dep, params: {stop_before_turn: false}}
   - {label: dep_no_turn_keep, planner: dep, params: {turn_keep_distance: 0}}
   - {label: dep_round2, planner: dep, params: {visit_cap: 1, dwell_time: 0, brake_time: 0, stop_before_turn: false, turn_keep_distance: 0}}
+  # The global guide (docs/guide.md): dep steering to a carrot on a grid path.
+  - {label: dep_guided, planner: dep, guide: grid}
   - label: dep_paper
     planner: dep
     recovery: none
+    guide: none
     params: {reach_margin: -1, goal_line_of_sight: false, visit_weight: 0, commit_bonus: 0,
              eps_floor: 0.35, turn_free_way: false, half_plane_gaps: false, keep_last: false,
              fallback_turn: false, rotate_in_place_angle: 3.141592653589793,

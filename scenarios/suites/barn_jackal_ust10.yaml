@@ -69,6 +69,10 @@ planners:
   - vfh_plus
   - ftg
   - direct
+  # The global guide (docs/guide.md), as in barn.yaml.
+  - {label: dep_guided, planner: dep, guide: grid}
+  - {label: vph_guided, planner: vph, guide: grid, params: {v_max: 0.5}}
+  - {label: dwa_guided, planner: dwa, guide: grid, params: {v_max: 0.5}}
 robots:
   - ../../robots/jackal.yaml
 vary:
