@@ -154,15 +154,41 @@ void Guide::MarkScan(const PlannerInput& in) {
       if (!config_.clear_beams) continue;
       // Up to half a cell short of the return, so the cell it is in is not passed.
       const double end = std::min(r, reach) - (hit ? step : 0.0);
-      int last = -2;
-      for (double t = 0.0; t < end; t += step) {
-        const int c = CellOf(sensor.position() + t * dir);
-        if (c == last) continue;
-        last = c;
-        if (c < 0) continue;
-        std::uint8_t& s = score_[static_cast<std::size_t>(c)];
-        if (s > 0) --s;
-      }
+      if (end > 0.0) ClearRay(sensor.position(), dir, end);
+    }
+  }
+}
+
+void Guide::ClearRay(const Vec2& from, const Vec2& dir, double length) {
+  // Every cell the segment enters, once (a grid traversal in cell units: t is metres / cell).
+  const double inv = 1.0 / config_.cell_size;
+  const double gx = (from.x() - origin_.x()) * inv;
+  const double gy = (from.y() - origin_.y()) * inv;
+  const double t_end = length * inv;
+  int ix = static_cast<int>(std::floor(gx));
+  int iy = static_cast<int>(std::floor(gy));
+  const int sx = dir.x() > 0.0 ? 1 : -1;
+  const int sy = dir.y() > 0.0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double dx = std::fabs(dir.x()), dy = std::fabs(dir.y());
+  double next_x = dx > 0.0 ? ((sx > 0 ? ix + 1 - gx : gx - ix) / dx) : kNever;
+  double next_y = dy > 0.0 ? ((sy > 0 ? iy + 1 - gy : gy - iy) / dy) : kNever;
+  const double step_x = dx > 0.0 ? 1.0 / dx : kNever;
+  const double step_y = dy > 0.0 ? 1.0 / dy : kNever;
+  for (;;) {
+    if (ix >= 0 && iy >= 0 && ix < width_ && iy < height_) {
+      std::uint8_t& s = score_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) +
+                               static_cast<std::size_t>(ix)];
+      if (s > 0) --s;
+    }
+    if (next_x <= next_y) {
+      if (next_x > t_end) break;
+      ix += sx;
+      next_x += step_x;
+    } else {
+      if (next_y > t_end) break;
+      iy += sy;
+      next_y += step_y;
     }
   }
 }

@@ -54,6 +54,7 @@ class Guide {
   int CellOf(const Vec2& p) const;  // -1 outside the window
   Vec2 Centre(int cell) const;
   void MarkScan(const PlannerInput& in);
+  void ClearRay(const Vec2& from, const Vec2& dir, double length);  // one pass per cell
   void DistanceTransform();
 
   GuideConfig config_;

@@ -27,7 +27,8 @@ TEST(ScenarioBinding, StructSizesMatchTheBoundFields) {
   EXPECT_EQ(sizeof(Box), 48u) << "Box" << hint;
   EXPECT_EQ(sizeof(Circle), 32u) << "Circle" << hint;
   EXPECT_EQ(sizeof(planners::recovery::RecoveryConfig), 80u) << "RecoveryConfig" << hint;
-  EXPECT_EQ(sizeof(Scenario), 1040u) << "Scenario" << hint;
+  EXPECT_EQ(sizeof(planners::guide::GuideConfig), 72u) << "GuideConfig" << hint;
+  EXPECT_EQ(sizeof(Scenario), 1120u) << "Scenario" << hint;
   const char* mover_hint = " changed: add its key to sim/internal/mover_keys.cpp";
   EXPECT_EQ(sizeof(MovingObstacle), 336u) << "MovingObstacle" << mover_hint;
   EXPECT_EQ(sizeof(MoverShape), 64u) << "MoverShape" << mover_hint;
@@ -56,6 +57,7 @@ TEST(ScenarioBinding, KeysPerSection) {
   EXPECT_EQ(count["physics"], 3);
   EXPECT_EQ(count["limits"], 5);
   EXPECT_EQ(count["recovery"], 10);
+  EXPECT_EQ(count["guide"], 9);
 }
 
 const char* kBase = "name: t\nplanner: dep\ngoal: {x: 3, y: 1}\n";
