@@ -32,10 +32,13 @@ struct GuideConfig {
   /// the inflation edge, falling linearly to 1x), metres: the path keeps to the middle of a
   /// passage, as a costmap's inflation layer makes it. 0.5: about the body's half width.
   double cost_distance = 0.5;
-  /// How far along the path ahead of the robot the carrot sits, metres. 1.5: beyond the
-  /// body's front (0.65 m) and one passage width ahead, under the planners' look-ahead of a
-  /// few metres, so the planner still does the local avoidance and the carrot turns corners.
-  double lookahead = 1.5;
+  /// How far along the path ahead of the robot the carrot sits, metres. 0.75: about the
+  /// body's front (0.65 m ahead of the axle), so the planner's own goal tests (DEP's line of
+  /// sight, Sec. 3.5 (b)) see the carrot most cycles and the robot keeps to the path, while
+  /// the planner still avoids what the grid does not show. Measured on the 300 barn worlds
+  /// with dep (docs/guide.md): 0.75 m 300/300, 1.0 m 280, 1.25 m 252, 1.5 m 252, 2.5 m 247;
+  /// a far carrot lets the planner cut the path's corners into the next pocket.
+  double lookahead = 0.75;
   /// Seconds between replans. 1.0: the robot moves 0.23 m (a cell or two) in that time;
   /// between replans the carrot slides along the last path. Replanning every scan costs five
   /// to ten times as much for the same paths.

@@ -238,8 +238,9 @@ const std::vector<Field> kFields = {
      "Beyond the inflation, cells this close cost up to 4x to cross, so the path keeps to the "
      "middle of a passage. 0.5 m, about the body's half width; 0: no extra cost."},
     {"guide.lookahead", DB_REF(guide.lookahead), DB_IN(0.1, 20.0), "m",
-     "How far along the path ahead of the robot the carrot sits. 1.5 m: beyond the body's "
-     "front and a passage width ahead, under the planners' own look-ahead."},
+     "How far along the path ahead of the robot the carrot sits. 0.75 m: about the body's "
+     "front, so the planner's goal tests see the carrot and the robot keeps to the path "
+     "(barn worlds, dep: 300/300 at 0.75 m, 252/300 at 1.5 m; docs/guide.md)."},
     {"guide.replan_period", DB_REF(guide.replan_period), DB_IN(0.0, 60.0), "s",
      "Seconds between replans (the carrot slides along the last path between them). 1 s: the "
      "robot moves a cell or two; 0 replans every scan."},

@@ -15,6 +15,7 @@ GuideConfig Grid() {
   GuideConfig c;
   c.mode = GuideMode::kGrid;
   c.window_margin = 3.0;  // with start (0, 0): cells from -3 m, centres at -2.95, -2.85, ...
+  c.lookahead = 1.5;      // the carrots below are worked out for 1.5 m
   return c;
 }
 
