@@ -353,7 +353,17 @@ TEST(Barn, BundledSuiteHasTheTwelveSettingsOfTheDataset) {
   std::vector<std::string> labels;
   for (const SuitePlanner& p : suite.planners) labels.push_back(p.label);
   EXPECT_EQ(labels, (std::vector<std::string>{"dep", "vph", "vph_noclip", "dwa", "vfh_plus", "ftg",
-                                               "direct"}));
+                                               "direct", "dep_guided", "vph_guided",
+                                               "dwa_guided"}));
+  // The guided labels switch the global guide on (docs/guide.md); the others keep the scenario's
+  // guide.mode (none).
+  for (const SuitePlanner& p : suite.planners) {
+    const bool guided = p.label.size() > 7 && p.label.compare(p.label.size() - 7, 7, "_guided") == 0;
+    EXPECT_EQ(p.guide.has_value(), guided) << p.label;
+    if (guided) {
+      EXPECT_EQ(*p.guide, planners::guide::GuideMode::kGrid) << p.label;
+    }
+  }
   // The 300 worlds hash to the value they had when the suite's results were
   // recorded in docs/results.md: the same worlds on every machine and in every build. A
   // deliberate change to the generator or to report::Connected changes it; then rerun the suite
