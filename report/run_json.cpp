@@ -166,6 +166,14 @@ json RunToJson(const sim::Scenario& scenario, const sim::RunRecord& record,
                      {"turns", r.turns},             {"gave_up", r.gave_up},
                      {"backed_m", r.backed_m},       {"active_s", r.active_s}};
   }
+  {
+    const planners::guide::GuideCounts& g = record.guide;
+    j["guide"] = {{"mode", planners::guide::ToString(record.guide_mode)},
+                  {"replans", g.replans},
+                  {"no_path", g.no_path},
+                  {"carrot_cycles", g.carrot_cycles},
+                  {"max_expanded", g.max_expanded}};
+  }
   if (record.contacts.count > 0) {
     j["first_contact"] = {{"t", record.contacts.first_time}, {"point", Point(record.contacts.first_point)}};
   }

@@ -13,7 +13,8 @@
 
 namespace depbench::report {
 
-/// run.json's contents. `cpu` may be null (suites compare runs without timing). A run with a
+/// run.json's contents. `cpu` may be null (suites compare runs without timing). "recovery"
+/// and "guide" hold the two layers' modes and counts (docs/recovery.md, docs/guide.md). A run with a
 /// collision has "first_contact": {"t": s, "point": [x, y] (world frame, m)}. A scenario with
 /// moving obstacles adds "movers": one object per mover with its name, closest approach
 /// ("min_distance_m", "closest_t_s") and contact episodes ("contacts": [{"t", "point",

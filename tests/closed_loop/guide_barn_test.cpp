@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "report/metrics.h"
+#include "report/run_json.h"
 #include "sim/runner.h"
 #include "suites/runner.h"
 #include "suites/suite_file.h"
@@ -45,6 +47,17 @@ TEST(ClosedLoopGuide, DepSolvesABarnWorldItFailsAloneWithTheGuide) {
       inst.scenario.lidar.rate_hz;
   EXPECT_NEAR(guided.guide.replans, guided.sim_time_s / every, 3.0) << every;
   EXPECT_GT(guided.guide.carrot_cycles, 0);
+  // run.json carries the mode and the counts.
+  const nlohmann::json run = report::RunToJson(
+      inst.scenario, guided, report::ComputeRunMetrics(inst.scenario, guided), nullptr);
+  EXPECT_EQ(run.at("guide").at("mode"), "grid");
+  EXPECT_EQ(run.at("guide").at("replans"), guided.guide.replans);
+  EXPECT_EQ(run.at("guide").at("carrot_cycles"), guided.guide.carrot_cycles);
+  EXPECT_EQ(report::RunToJson(inst.scenario, alone,
+                              report::ComputeRunMetrics(inst.scenario, alone), nullptr)
+                .at("guide")
+                .at("mode"),
+            "none");
 }
 
 }  // namespace
