@@ -38,6 +38,18 @@ constexpr std::array<Rgb, 7> kPlannerColors = {{{0, 114, 178},
                                                 {86, 180, 233},
                                                 {0, 0, 0}}};
 
+// Past the seventh planner the colours come round again: those lines are dashed and their
+// markers hollow.
+bool SecondRound(std::size_t planner) { return (planner / kPlannerColors.size()) % 2 == 1; }
+
+void Line(Scene& scene, const std::vector<Vec2>& points, double u, Rgb color, bool dashed) {
+  if (dashed) {
+    scene.DashedPolyline(points, 3.0 * u, 12.0 * u, 7.0 * u, Opaque(color));
+  } else {
+    scene.Polyline(points, 3.0 * u, Opaque(color));
+  }
+}
+
 // Disc, square, diamond, triangle: planners differ in shape as well as colour.
 void Marker(Scene& scene, int shape, const Vec2& c, double r, Rgb color) {
   const plot_internal::Rgba fill = Opaque(color);
@@ -156,8 +168,11 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
       scene.Segment({c.x() - 5.0 * u, y_hi}, {c.x() + 5.0 * u, y_hi}, 2.0 * u, WithAlpha(color, 0.55));
       line.push_back(c);
     }
-    if (line.size() >= 2) scene.Polyline(line, 3.0 * u, Opaque(color));
-    for (const Vec2& c : line) Marker(scene, int(p), c, 7.0 * u, color);
+    if (line.size() >= 2) Line(scene, line, u, color, SecondRound(p));
+    for (const Vec2& c : line) {
+      Marker(scene, int(p), c, 7.0 * u, color);
+      if (SecondRound(p)) Marker(scene, int(p), c, 3.6 * u, plot_colors::kBackground);
+    }
   }
   scene.ClearClip();
   scene.RectOutline(f.left, f.top, f.right, f.bottom, 1.4 * u, Opaque(plot_internal::kFrame));
@@ -168,8 +183,9 @@ bool RenderSuccessByDifficultyPng(const SuccessByDifficulty& data, const PlotOpt
     for (std::size_t p = 0; p < data.planners.size(); ++p) {
       const Rgb color = kPlannerColors[p % kPlannerColors.size()];
       const double cy = y + 0.5 * row;
-      scene.Segment({x, cy}, {x + 44.0 * u, cy}, 3.0 * u, Opaque(color));
+      Line(scene, {{x, cy}, {x + 44.0 * u, cy}}, u, color, SecondRound(p));
       Marker(scene, int(p), {x + 22.0 * u, cy}, 7.0 * u, color);
+      if (SecondRound(p)) Marker(scene, int(p), {x + 22.0 * u, cy}, 3.6 * u, plot_colors::kBackground);
       scene.Text({data.planners[p].label, {x + 56.0 * u, cy}, plot_internal::kLegendSize * u,
                   plot_colors::kText, HAlign::kLeft, VAlign::kMiddle, false});
       y += row;

@@ -62,6 +62,10 @@ planners:
   - {label: dep_guided, planner: dep, guide: grid}
   - {label: vph_guided, planner: vph, guide: grid}
   - {label: dwa_guided, planner: dwa, guide: grid}
+  - {label: vfh_plus_guided, planner: vfh_plus, guide: grid}
+  - {label: ftg_guided, planner: ftg, guide: grid}
+  # The grid path alone: straight at the carrot, no local avoidance (a control).
+  - {label: direct_guided, planner: direct, guide: grid}
 vary:
   sensor_noise: true
   odometry_noise: true

@@ -73,6 +73,9 @@ planners:
   - {label: dep_guided, planner: dep, guide: grid}
   - {label: vph_guided, planner: vph, guide: grid, params: {v_max: 0.5}}
   - {label: dwa_guided, planner: dwa, guide: grid, params: {v_max: 0.5}}
+  - {label: vfh_plus_guided, planner: vfh_plus, guide: grid}
+  - {label: ftg_guided, planner: ftg, guide: grid}
+  - {label: direct_guided, planner: direct, guide: grid}
 robots:
   - ../../robots/jackal.yaml
 vary:

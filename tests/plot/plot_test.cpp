@@ -695,6 +695,26 @@ TEST(SuccessByDifficultyPng, CountsPerBinOnlyWhenTheyDiffer) {
   EXPECT_GT(band_ink(data), 50);
 }
 
+// Past seven planners the colours repeat: the eighth is drawn hollow (and dashed). Eight
+// planners dodge by 0.012 x 1152 = 13.824 px each, from -3.5 x that: at bin 0 (x = 282.57)
+// planner 0 sits at x = 234.19 and planner 7 at 330.96; rates 0.05 and 0.75 put them at
+// y = 976 - 880 x rate = 932 and 316.
+TEST(SuccessByDifficultyPng, TheEighthPlannerIsHollow) {
+  SuccessByDifficulty d = TwoBins();
+  d.planners.clear();
+  for (int p = 0; p < 8; ++p) {
+    const double rate = 0.05 + 0.1 * p;
+    d.planners.push_back({std::string(1, static_cast<char>('a' + p)), {60, 60}, {rate, rate}, {rate, rate}, {rate, rate}});
+  }
+  std::vector<unsigned char> png;
+  std::string error;
+  ASSERT_TRUE(RenderSuccessByDifficultyPng(d, PlotOptions{}, &png, &error)) << error;
+  const Decoded img = Decode(png);
+  EXPECT_EQ(img.At(234, 932), (Rgb{0, 114, 178}));     // planner 0: a filled blue disc
+  EXPECT_EQ(img.At(331, 316), plot_colors::kBackground);  // planner 7: blue, hollow
+  EXPECT_EQ(img.At(331, 316 - 6), (Rgb{0, 114, 178}));  // its outline above the hole
+}
+
 TEST(SuccessByDifficultyPng, NothingToDrawIsAnError) {
   std::vector<unsigned char> png;
   std::string error;

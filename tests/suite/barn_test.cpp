@@ -354,7 +354,8 @@ TEST(Barn, BundledSuiteHasTheTwelveSettingsOfTheDataset) {
   for (const SuitePlanner& p : suite.planners) labels.push_back(p.label);
   EXPECT_EQ(labels, (std::vector<std::string>{"dep", "vph", "vph_noclip", "dwa", "vfh_plus", "ftg",
                                                "direct", "dep_guided", "vph_guided",
-                                               "dwa_guided"}));
+                                               "dwa_guided", "vfh_plus_guided", "ftg_guided",
+                                               "direct_guided"}));
   // The guided labels switch the global guide on (docs/guide.md); the others keep the scenario's
   // guide.mode (none).
   for (const SuitePlanner& p : suite.planners) {
