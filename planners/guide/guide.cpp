@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 #include "planners/scan_points.h"
 
@@ -134,28 +135,28 @@ void Guide::MarkScan(const PlannerInput& in) {
   const bool implied = scan.angles.size() != n;
   const double reach = std::min(config_.mark_range, scan.range_max);
   const double step = 0.5 * config_.cell_size;
-  // Passes first, then hits: a scan's own returns win over its own passes.
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = implied ? 2.0 * M_PI * static_cast<double>(i) / static_cast<double>(n)
-                               : scan.angles[i];
-      if (!std::isfinite(a)) continue;
-      const bool hit = IsReturn(scan, i);
-      const double r = hit ? scan.ranges[i] : reach;
-      const Vec2 dir(std::cos(sensor.theta + a), std::sin(sensor.theta + a));
-      if (pass == 1) {
-        if (!hit || r > reach) continue;
-        const int c = CellOf(sensor.position() + r * dir);
-        if (c < 0) continue;
-        std::uint8_t& s = score_[static_cast<std::size_t>(c)];
-        s = static_cast<std::uint8_t>(std::min<int>(s + kHit, kMaxScore));
-        continue;
-      }
-      if (!config_.clear_beams) continue;
+  // Passes first, then hits: a scan's own returns win over its own passes. The hit cells
+  // wait in hits_ until every beam has cleared its way.
+  hits_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = implied ? 2.0 * std::numbers::pi * static_cast<double>(i) / static_cast<double>(n)
+                             : scan.angles[i];
+    if (!std::isfinite(a)) continue;
+    const bool hit = IsReturn(scan, i);
+    const double r = hit ? scan.ranges[i] : reach;
+    const Vec2 dir(std::cos(sensor.theta + a), std::sin(sensor.theta + a));
+    if (config_.clear_beams) {
       // Up to half a cell short of the return, so the cell it is in is not passed.
       const double end = std::min(r, reach) - (hit ? step : 0.0);
       if (end > 0.0) ClearRay(sensor.position(), dir, end);
     }
+    if (!hit || r > reach) continue;
+    const int c = CellOf(sensor.position() + r * dir);
+    if (c >= 0) hits_.push_back(c);
+  }
+  for (const int c : hits_) {
+    std::uint8_t& s = score_[static_cast<std::size_t>(c)];
+    s = static_cast<std::uint8_t>(std::min<int>(s + kHit, kMaxScore));
   }
 }
 

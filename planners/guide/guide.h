@@ -71,6 +71,7 @@ class Guide {
   std::vector<std::uint8_t> closed_;
   std::vector<std::uint64_t> open_;  // heap of (f << 32 | cell)
   std::vector<int> touched_;         // cells whose g_ was set in this search
+  std::vector<int> hits_;            // this scan's hit cells, marked after its passes
   std::vector<Vec2> path_;
   std::size_t path_index_ = 0;       // nearest path point last cycle
   double next_replan_ = 0.0;

@@ -78,6 +78,15 @@ struct Rig : testing::ConfiguredPlanner {
 // (1, +-1). One segment 45 -> 315, gamma 270 deg >= pi: valid.
 void WallAhead(Rig* rig) { SetWallX(&rig->scan, 1.0, -45, 45); }
 
+// J_visit of each evasion candidate of the last plan (the goal left out).
+std::vector<double> EvasionVisitCosts(const Rig& rig) {
+  std::vector<double> j;
+  for (const Candidate& c : rig.diag().candidates) {
+    if (!c.is_goal) j.push_back(c.j_visit);
+  }
+  return j;
+}
+
 TEST(DepPlanner, RegisteredAfterDirect) {
   const std::vector<PlannerInfo>& all = AllPlanners();
   ASSERT_GE(all.size(), 2u);
@@ -581,11 +590,7 @@ TEST(DepTrail, RepeatedPassesCostMoreUpToTheCap) {
     rig.pose = Pose2{3.0, 0.0, kPi};
     WallAhead(&rig);
     rig.Plan();
-    std::vector<double> j;
-    for (const Candidate& c : rig.diag().candidates) {
-      if (!c.is_goal) j.push_back(c.j_visit);
-    }
-    return j;
+    return EvasionVisitCosts(rig);
   };
   const std::vector<double> counted = visits(3.0);
   const std::vector<double> binary = visits(1.0);
@@ -618,11 +623,7 @@ TEST(DepTrail, StayingPutIsRecordedAgainEveryDwellTime) {
     at(2.0, 26.0, 0.0);
     WallAhead(&rig);
     at(3.0, 27.0, kPi);
-    std::vector<double> j;
-    for (const Candidate& c : rig.diag().candidates) {
-      if (!c.is_goal) j.push_back(c.j_visit);
-    }
-    return j;
+    return EvasionVisitCosts(rig);
   };
   const std::vector<double> dwelt = visits(3.0);
   const std::vector<double> moved = visits(0.0);
