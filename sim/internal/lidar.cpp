@@ -50,16 +50,23 @@ double Lidar::BeamTime(std::int64_t beam) const {
   return static_cast<double>((revolution + 1) * config_.beams) * beam_period_;
 }
 
+b2Vec2 Lidar::RayEnd(const b2Vec2& from, double dir_x, double dir_y) const {
+  return b2Vec2(from.x + static_cast<float>(config_.range_max * dir_x),
+                from.y + static_cast<float>(config_.range_max * dir_y));
+}
+
 double Lidar::Cast(const b2Vec2& from, double dir_x, double dir_y) {
-  const b2Vec2 to(from.x + static_cast<float>(config_.range_max * dir_x),
-                  from.y + static_cast<float>(config_.range_max * dir_y));
+  const b2Vec2 to = RayEnd(from, dir_x, dir_y);
   float fraction = 1.0f;
   const bool hit = caster_->Cast(from, to, &fraction);
+  return Measure(hit, fraction, to - from);
+}
+
+double Lidar::Measure(bool hit, float fraction, const b2Vec2& d) {
   // Draw the dropout for every beam so that the dropout stream does not depend on what
   // the beams hit.
   const bool dropped = config_.dropout > 0.0 && dropout_rng_.Uniform() < config_.dropout;
   if (!hit || dropped) return planners::kNoReturn;
-  const b2Vec2 d = to - from;  // the float segment the caster used
   double range = static_cast<double>(fraction) * static_cast<double>(d.Length());
   const double sigma = config_.noise_a + config_.noise_b * range;
   if (sigma > 0.0) range += sigma * range_rng_.Normal();
@@ -79,13 +86,10 @@ void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robo
   const double turn = robot1.theta - robot0.theta;
   // The beams due in this step, a batch at a time: first every beam's time, origin and
   // direction (independent of each other, so the CPU overlaps them), then the casts in order.
-  struct Beam {
-    double t;
-    b2Vec2 from;
-    double dir_x, dir_y;
-  };
   constexpr int kBatch = 32;
-  Beam batch[kBatch];
+  RayCaster::Ray batch[kBatch];
+  bool hit[kBatch];
+  float fraction[kBatch];
   for (;;) {
     int due = 0;
     for (int i = beam_in_turn_; due < kBatch; ++due) {
@@ -117,17 +121,18 @@ void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robo
         sn = std::sin(theta);
       }
       const std::size_t k = static_cast<std::size_t>(i);
-      batch[due] = {t,
-                    b2Vec2(static_cast<float>(x + c * mount_.x - sn * mount_.y),
-                           static_cast<float>(y + sn * mount_.x + c * mount_.y)),
-                    c * dir_x_[k] - sn * dir_y_[k], sn * dir_x_[k] + c * dir_y_[k]};
+      const b2Vec2 from(static_cast<float>(x + c * mount_.x - sn * mount_.y),
+                        static_cast<float>(y + sn * mount_.x + c * mount_.y));
+      batch[due] = {t, from, RayEnd(from, c * dir_x_[k] - sn * dir_y_[k], sn * dir_x_[k] + c * dir_y_[k])};
+      fraction[due] = 1.0f;
       if (++i == n) i = 0;
     }
+    // Moving obstacles are cast where they are at each beam's own time.
+    caster_->CastBatch(batch, due, hit, fraction);
     for (int b = 0; b < due; ++b) {
-      const Beam& beam = batch[b];
-      caster_->SetBeamTime(beam.t);  // moving obstacles where they are at the beam's own time
+      const RayCaster::Ray& beam = batch[b];
       building_.ranges[static_cast<std::size_t>(beam_in_turn_)] =
-          Cast(beam.from, beam.dir_x, beam.dir_y);
+          Measure(hit[b], fraction[b], beam.p2 - beam.p1);
       ++next_beam_;
       if (++beam_in_turn_ == n) {  // revolution complete: publish it
         beam_in_turn_ = 0;

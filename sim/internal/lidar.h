@@ -44,6 +44,11 @@ class Lidar {
 
  private:
   double BeamTime(std::int64_t beam) const;
+  // The far end of a beam from `from` along unit (dir_x, dir_y): range_max away, in float.
+  b2Vec2 RayEnd(const b2Vec2& from, double dir_x, double dir_y) const;
+  // The range reported for a cast's result along the float segment `d` the caster used:
+  // dropout and noise drawn here, in beam order; kNoReturn for nothing in range.
+  double Measure(bool hit, float fraction, const b2Vec2& d);
   // rad: the largest turn within one step that Advance rotates by series (the first
   // omitted terms, phi^10 / 10! and phi^11 / 11!, are under 3e-20 there); a 200 Hz step
   // turns by under 0.02 rad below 4 rad/s.

@@ -26,6 +26,21 @@ class RayCaster {
   /// The simulated time (s) of the beams cast next, for what moves within a step (the
   /// moving obstacles, sim/internal/movers.h). The static casters ignore it.
   virtual void SetBeamTime(double /*t*/) {}
+
+  /// One ray of a batch: cast at simulated time `t` (s) from p1 to p2.
+  struct Ray {
+    double t;
+    b2Vec2 p1, p2;
+  };
+  /// Casts `count` rays in order, each as SetBeamTime(t) then Cast would: `hit[i]` and
+  /// `fraction[i]` (left as is where nothing is hit) are ray i's. One call per batch keeps
+  /// the per-ray dispatch out of the LiDAR's loop.
+  virtual void CastBatch(const Ray* rays, int count, bool* hit, float* fraction) {
+    for (int i = 0; i < count; ++i) {
+      SetBeamTime(rays[i].t);
+      hit[i] = Cast(rays[i].p1, rays[i].p2, &fraction[i]);
+    }
+  }
 };
 
 /// b2World::RayCast over the static fixtures, with the circles at their true radius (their

@@ -5,6 +5,7 @@
 // fact the same float fraction, checked too).
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -200,6 +201,84 @@ TEST(RayCaster, MoversAreCastApartAndTheNearerHitKept) {
     ASSERT_TRUE(both->Cast(b2Vec2(4, 0), b2Vec2(-6, 0), &f));  // from behind: the mover only
     EXPECT_NEAR(10.0 * f, 0.75, 1e-6);
   }
+}
+
+// CastBatch against one ray at a time (SetBeamTime, then Cast) for every caster: static
+// rays in a bundled world, rays the casters must refuse (zero length, NaN), and a moving
+// obstacle that each ray of one batch meets at its own time.
+void ExpectBatchAsOneAtATime(internal::RayCaster& batch_caster, internal::RayCaster& single,
+                             const std::vector<internal::RayCaster::Ray>& rays, int* hits) {
+  std::vector<float> fraction(rays.size(), 1.0f);
+  std::unique_ptr<bool[]> hit(new bool[rays.size()]);
+  batch_caster.CastBatch(rays.data(), static_cast<int>(rays.size()), hit.get(), fraction.data());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    single.SetBeamTime(rays[i].t);
+    float f = 1.0f;
+    const bool h = single.Cast(rays[i].p1, rays[i].p2, &f);
+    ASSERT_EQ(hit[i], h) << "ray " << i;
+    if (h) {
+      ASSERT_EQ(fraction[i], f) << "ray " << i;
+      ++*hits;
+    }
+  }
+}
+
+TEST(RayCaster, BatchCastsAsOneRayAtATime) {
+  Scenario s;
+  std::string error;
+  ASSERT_TRUE(LoadScenarioFile(std::string(DEPBENCH_SOURCE_DIR) + "/scenarios/clutter.yaml", &s,
+                               &error))
+      << error;
+  CastWorld w(s.world);
+  Rng rng(11);
+  const auto [lo, hi] = WorldBounds(s);
+  std::vector<internal::RayCaster::Ray> rays;
+  for (int i = 0; i < 200; ++i) {
+    const b2Vec2 p1(static_cast<float>(rng.Uniform(lo.x(), hi.x())),
+                    static_cast<float>(rng.Uniform(lo.y(), hi.y())));
+    const double a = rng.Uniform(-std::numbers::pi, std::numbers::pi);
+    rays.push_back({0.0, p1, b2Vec2(p1.x + static_cast<float>(12.0 * std::cos(a)),
+                                    p1.y + static_cast<float>(12.0 * std::sin(a)))});
+  }
+  rays.push_back({0.0, b2Vec2(1.0f, 1.0f), b2Vec2(1.0f, 1.0f)});  // zero length: no hit
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  rays.push_back({0.0, b2Vec2(1.0f, 1.0f), b2Vec2(nan, 1.0f)});  // not finite: no hit
+  int hits = 0;
+  for (internal::RayCaster* c : {w.box2d.get(), w.grid.get()}) {
+    ExpectBatchAsOneAtATime(*c, *c, rays, &hits);
+  }
+  EXPECT_GT(hits, 200);  // most rays of a cluttered world hit something
+
+  // A box mover crossing the ray's line at 1 m/s: rays cast 0.5 s apart in one batch see it
+  // at different ranges, each as one ray at its own time does.
+  Scenario m;
+  MovingObstacle crossing;
+  crossing.shape.kind = MoverShape::Kind::kBox;
+  crossing.shape.size = Vec2(0.5, 0.5);
+  crossing.motion = MoverMotion::kVelocity;
+  crossing.start = Vec2(3.0, 0.0);
+  crossing.velocity = Vec2(1.0, 0.0);
+  m.world.movers = {crossing};
+  m.start = Pose2{0.0, 0.0, 0.0};
+  m.goal = Pose2{1.0, 1.0, 0.0};
+  m.world.bounds = std::pair{Vec2(-10.0, -10.0), Vec2(10.0, 10.0)};
+  ASSERT_TRUE(m.Validate(nullptr));
+  CastWorld mw(m.world);
+  internal::MoverWorld movers(m, &mw.world, mw.robot);
+  movers.Advance(0.0, 2.0, BodyPolygon(m.robot));
+  std::vector<internal::RayCaster::Ray> timed;
+  for (int i = 0; i < 4; ++i) timed.push_back({0.5 * i, b2Vec2(0, 0), b2Vec2(10, 0)});
+  std::unique_ptr<internal::RayCaster> both = internal::WithMovers(std::move(mw.grid), &movers);
+  std::vector<float> fraction(timed.size(), 1.0f);
+  bool hit[4];
+  both->CastBatch(timed.data(), 4, hit, fraction.data());
+  for (int i = 0; i < 4; ++i) {
+    ASSERT_TRUE(hit[i]);
+    EXPECT_NEAR(10.0 * fraction[static_cast<std::size_t>(i)], 2.75 + 0.5 * i, 1e-5) << i;  // face
+  }
+  int mover_hits = 0;
+  ExpectBatchAsOneAtATime(*both, *both, timed, &mover_hits);
+  EXPECT_EQ(mover_hits, 4);
 }
 
 TEST(RayCaster, CellSizeFollowsTheDensity) {
