@@ -15,6 +15,7 @@
 #include "planners/guide/guide.h"
 #include "planners/recovery/recovery.h"
 #include "planners/registry.h"
+#include "sim/internal/plan_clock.h"
 #include "sim/simulation.h"
 
 namespace depbench::sim {
@@ -38,6 +39,12 @@ double ThreadCpuMicros() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
+// From the first call in the process, so that a double keeps sub-nanosecond steps.
+double WallMicros() {
+  static const Clock::time_point epoch = Clock::now();
+  return std::chrono::duration<double, std::micro>(Clock::now() - epoch).count();
 }
 
 double Seconds(Clock::time_point a, Clock::time_point b) {
@@ -193,11 +200,9 @@ void SenseAndPlan(Simulation& sim, planners::Planner& planner, planners::guide::
                                                        st.velocity, setup.limits});
   const planners::PlannerInput input{scan,      odom,        goal,         scenario.robot.geometry,
                                      sim.time(), st.velocity, setup.limits};
-  const auto w0 = Clock::now();
-  const double c0 = ThreadCpuMicros();
-  const planners::PlannerOutput planned = planner.Plan(input);
-  const double c1 = ThreadCpuMicros();
-  const auto w1 = Clock::now();
+  internal::CallTimes times;
+  const planners::PlannerOutput planned =
+      internal::TimeCall(ThreadCpuMicros, WallMicros, [&] { return planner.Plan(input); }, &times);
   const planners::PlannerOutput out =
       planners::IsFinite(planned) ? recovery.Step(input, planned) : planned;
   PlanCycle& cycle = rec.cycles.emplace_back();
@@ -218,8 +223,8 @@ void SenseAndPlan(Simulation& sim, planners::Planner& planner, planners::guide::
     }
   }
   st.guide_replans = guide.counts().replans;
-  cycle.wall_us = std::chrono::duration<double, std::micro>(w1 - w0).count();
-  cycle.cpu_us = c1 - c0;
+  cycle.wall_us = times.wall_us;
+  cycle.cpu_us = times.cpu_us;
   if (!planners::IsFinite(out)) {
     Finish(st, rec, Outcome::kError, "planner returned a non-finite target, speed cap or velocity");
     return;
