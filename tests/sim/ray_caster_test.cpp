@@ -167,21 +167,29 @@ TEST(RayCaster, CirclesAreSeenAtTheirTrueRadius) {
   }
 }
 
+// One 0.5 m box mover with its reference point at (3, 0) at t = 0 (its face toward the
+// origin at x = 2.75), moving at `velocity`, in +-10 m bounds; no static obstacles.
+Scenario OneBoxMover(const Vec2& velocity) {
+  Scenario s;
+  MovingObstacle box;
+  box.shape.kind = MoverShape::Kind::kBox;
+  box.shape.size = Vec2(0.5, 0.5);
+  box.motion = MoverMotion::kVelocity;
+  box.start = Vec2(3.0, 0.0);
+  box.velocity = velocity;
+  s.world.movers = {box};
+  s.start = Pose2{0.0, 0.0, 0.0};
+  s.goal = Pose2{1.0, 1.0, 0.0};
+  s.world.bounds = std::pair{Vec2(-10.0, -10.0), Vec2(10.0, 10.0)};
+  return s;
+}
+
 TEST(RayCaster, MoversAreCastApartAndTheNearerHitKept) {
   // A parked box mover in front of a static wall. The static casters skip every body that is
   // not static (the robot, the movers' kinematic bodies); WithMovers adds the movers at the
   // beam time and keeps the nearer hit.
-  Scenario s;
+  Scenario s = OneBoxMover(Vec2::Zero());
   s.world.obstacles.push_back(Box{Vec2(5.0, 0.0), Vec2(0.2, 4.0), 0.0});  // face at x = 4.9
-  MovingObstacle parked;
-  parked.shape.kind = MoverShape::Kind::kBox;
-  parked.shape.size = Vec2(0.5, 0.5);  // face at x = 2.75
-  parked.motion = MoverMotion::kVelocity;
-  parked.start = Vec2(3.0, 0.0);
-  s.world.movers = {parked};
-  s.start = Pose2{0.0, 0.0, 0.0};
-  s.goal = Pose2{1.0, 1.0, 0.0};
-  s.world.bounds = std::pair{Vec2(-10.0, -10.0), Vec2(10.0, 10.0)};
   ASSERT_TRUE(s.Validate(nullptr));
   CastWorld w(s.world);
   internal::MoverWorld movers(s, &w.world, w.robot);
@@ -251,17 +259,7 @@ TEST(RayCaster, BatchCastsAsOneRayAtATime) {
 
   // A box mover crossing the ray's line at 1 m/s: rays cast 0.5 s apart in one batch see it
   // at different ranges, each as one ray at its own time does.
-  Scenario m;
-  MovingObstacle crossing;
-  crossing.shape.kind = MoverShape::Kind::kBox;
-  crossing.shape.size = Vec2(0.5, 0.5);
-  crossing.motion = MoverMotion::kVelocity;
-  crossing.start = Vec2(3.0, 0.0);
-  crossing.velocity = Vec2(1.0, 0.0);
-  m.world.movers = {crossing};
-  m.start = Pose2{0.0, 0.0, 0.0};
-  m.goal = Pose2{1.0, 1.0, 0.0};
-  m.world.bounds = std::pair{Vec2(-10.0, -10.0), Vec2(10.0, 10.0)};
+  const Scenario m = OneBoxMover(Vec2(1.0, 0.0));
   ASSERT_TRUE(m.Validate(nullptr));
   CastWorld mw(m.world);
   internal::MoverWorld movers(m, &mw.world, mw.robot);
