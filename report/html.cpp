@@ -197,7 +197,10 @@ const std::vector<CpuRow>& CpuRows() {
 
 constexpr std::string_view kTimingNote =
     "Timing depends on the machine and its load: these figures are measured for information, "
-    "are never hashed and never gated, and are not part of the determinism guarantee.";
+    "are never hashed and never gated, and are not part of the determinism guarantee. "
+    "Thread CPU time is read by a system call, and each CPU figure includes that clock's own "
+    "cost (about a microsecond on a virtual machine), so for short calls it can exceed the "
+    "wall-clock time (docs/metrics.md, \"Planner time\").";
 
 std::string PlannerHeader(const std::vector<const sim::RunRecord*>& runs) {
   std::string out;
