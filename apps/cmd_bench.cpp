@@ -165,6 +165,9 @@ int Bench(const BenchArgs& args) {
     medians += " " + info.name + " " + std::to_string(us);
   }
   Note("planner_median_us" + medians);
+  f.cpu_clock_floor_us = suites::CpuClockFloorMicros(args.quick ? 201 : 1001);
+  Note("cpu_clock_floor_us " + std::to_string(f.cpu_clock_floor_us) +
+       " (in every per-plan cpu_us of a run)");
 
   // Throughput: the same jobs on 1 thread and on `cores` threads; best of the tries (the
   // least disturbed by other work on the machine).

@@ -35,12 +35,6 @@ void HashBytes(std::uint64_t& h, std::uint64_t bits) {
 
 void HashDouble(std::uint64_t& h, double v) { HashBytes(h, std::bit_cast<std::uint64_t>(v)); }
 
-double ThreadCpuMicros() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
-}
-
 // From the first call in the process, so that a double keeps sub-nanosecond steps.
 double WallMicros() {
   static const Clock::time_point epoch = Clock::now();
@@ -365,6 +359,12 @@ void FinishRecord(const Simulation& sim, const EpisodeSetup& setup, const RunOpt
 }
 
 }  // namespace
+
+double ThreadCpuMicros() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
 
 const char* ToString(Outcome outcome) {
   switch (outcome) {

@@ -33,4 +33,8 @@ RunRecord RunEpisode(const Scenario& scenario, const std::string& planner_name,
                      const planners::ParamMap& overrides, std::uint64_t seed,
                      const RunOptions& options = {});
 
+/// The calling thread's CPU time, microseconds (CLOCK_THREAD_CPUTIME_ID): the clock of
+/// PlanCycle::cpu_us.
+double ThreadCpuMicros();
+
 }  // namespace depbench::sim

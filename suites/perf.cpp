@@ -273,6 +273,15 @@ double StatusMb(const char* key) {
 }
 }  // namespace
 
+double CpuClockFloorMicros(int samples) {
+  std::vector<double> empty(static_cast<std::size_t>(std::max(1, samples)));
+  for (double& e : empty) {
+    const double c0 = sim::ThreadCpuMicros();
+    e = sim::ThreadCpuMicros() - c0;
+  }
+  return Median(empty);
+}
+
 double ReadVmHwmMb() { return StatusMb("VmHWM:"); }
 double ReadVmRssMb() { return StatusMb("VmRSS:"); }
 
@@ -314,6 +323,9 @@ nlohmann::json ToJson(const BenchFigures& f) {
                  {"serial_wall_s", Json(f.serial_wall_s)},
                  {"parallel_wall_s", Json(f.parallel_wall_s)},
                  {"baseline_rss_mb", Json(f.baseline_rss_mb)},
+                 {"cpu_clock_floor_us", Json(f.cpu_clock_floor_us)},
+                 {"cpu_clock_floor_note", "median empty interval of the thread CPU clock: part "
+                                          "of every per-plan cpu_us of a run"},
                  {"peak_rss_note", "one run (RunEpisode, default options) in a fresh child "
                                    "process, PNG rendering off: VmHWM"},
                  {"trajectory_hash", f.trajectory_hash}};

@@ -82,6 +82,10 @@ double TimeParallelRuns(const sim::Scenario& scenario, const std::string& planne
                         std::uint64_t seed, int jobs, int threads,
                         std::vector<std::uint64_t>* hashes = nullptr);
 
+/// Median of `samples` empty intervals of the thread CPU clock (two reads back to back),
+/// microseconds: the floor every PlanCycle::cpu_us includes (docs/metrics.md, "Planner time").
+double CpuClockFloorMicros(int samples);
+
 /// VmHWM (peak resident set) of /proc/self/status as MiB, 0 when unreadable.
 double ReadVmHwmMb();
 /// VmRSS (resident set now) of /proc/self/status as MiB, 0 when unreadable.
@@ -117,6 +121,7 @@ struct BenchFigures {
   double parallel_speedup = 0.0;  // serial / parallel
   double peak_rss_mb = 0.0;       // one run in a fresh child process, PNGs off
   double baseline_rss_mb = 0.0;   // that child's VmRSS before the run: binary and libraries
+  double cpu_clock_floor_us = 0.0;  // CpuClockFloorMicros: in every cpu_us of a run
   std::uint64_t trajectory_hash = 0;  // of the measured run (same in every repetition)
   MachineInfo machine;
 };

@@ -1,11 +1,13 @@
 // suites/perf.h logic and the `depbench bench` JSON shape. No timing asserts (issue 7).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
 #include <limits>
 #include <string>
+#include <thread>
 #include <variant>
 #include <sys/wait.h>
 
@@ -140,6 +142,7 @@ TEST(Perf, JsonHasTheIssueKeys) {
   f.scan_ns_per_beam_grid = 150.0;
   f.parallel_speedup = 1.9;
   f.peak_rss_mb = 9.5;
+  f.cpu_clock_floor_us = 1.25;
   f.machine.cores = 2;
   f.machine.cpu_model = "cpu";
   f.machine.kernel = "Linux";
@@ -153,10 +156,23 @@ TEST(Perf, JsonHasTheIssueKeys) {
   EXPECT_DOUBLE_EQ(j.at("parallel_speedup").get<double>(), 1.9);
   EXPECT_EQ(j.at("cores").get<int>(), 2);
   EXPECT_DOUBLE_EQ(j.at("peak_rss_mb").get<double>(), 9.5);
+  EXPECT_DOUBLE_EQ(j.at("detail").at("cpu_clock_floor_us").get<double>(), 1.25);
   EXPECT_EQ(j.at("machine").at("cpu").get<std::string>(), "cpu");
   EXPECT_EQ(j.at("machine").at("kernel").get<std::string>(), "Linux");
   f.overhead_ratio = std::numeric_limits<double>::infinity();  // JSON has no inf: 0
   EXPECT_DOUBLE_EQ(ToJson(f).at("overhead_ratio").get<double>(), 0.0);
+}
+
+TEST(Perf, CpuClockFloorIsAnEmptyIntervalOfTheThreadClock) {
+  // Two reads back to back: the clock (nanosecond steps on Linux) advances while it is read,
+  // and by far less than a millisecond.
+  const double floor = CpuClockFloorMicros(101);
+  EXPECT_GT(floor, 0.0);
+  EXPECT_LT(floor, 1000.0);
+  // It is the thread's CPU time, not the wall clock: 30 ms asleep cost almost none of it.
+  const double c0 = sim::ThreadCpuMicros();
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_LT(sim::ThreadCpuMicros() - c0, 15000.0);
 }
 
 TEST(Perf, BenchRefusesBadFlagsWithExit2) {
