@@ -124,7 +124,6 @@ void Lidar::Advance(double t0, const Pose2& robot0, double t1, const Pose2& robo
       const b2Vec2 from(static_cast<float>(x + c * mount_.x - sn * mount_.y),
                         static_cast<float>(y + sn * mount_.x + c * mount_.y));
       batch[due] = {t, from, RayEnd(from, c * dir_x_[k] - sn * dir_y_[k], sn * dir_x_[k] + c * dir_y_[k])};
-      fraction[due] = 1.0f;
       if (++i == n) i = 0;
     }
     // Moving obstacles are cast where they are at each beam's own time.

@@ -201,9 +201,8 @@ class GridCaster final : public RayCaster {
     return CastStatic(p1, p2, fraction);
   }
   void CastBatch(const Ray* rays, int count, bool* hit, float* fraction) override {
-    for (int i = 0; i < count; ++i) {  // the static grid does not depend on the beam time
-      hit[i] = CastableRay(rays[i].p1, rays[i].p2) && CastStatic(rays[i].p1, rays[i].p2, &fraction[i]);
-    }
+    // The static grid ignores the beam time; Cast is final here, so called directly.
+    for (int i = 0; i < count; ++i) hit[i] = Cast(rays[i].p1, rays[i].p2, &fraction[i]);
   }
 
  private:
